@@ -75,6 +75,8 @@ def test_motion_beyond_capacity(tmp_path):
         (["--co-contraction", "TRIlong=1.5"], "activation=1.5"),
         (["--co-contraction", "TRIlong"], "MUSCLE=ACTIVATION"),
         (["--model", "degroote"], "--model applies to --muscles biceps_brevis"),
+        (["--reserve", "0"], "reserve=0.0 not accepted: expected in (0, 1000] N m"),
+        (["--reserve", "nan"], "reserve=nan"),
     ],
 )
 def test_bad_input(tmp_path, extra, words):
@@ -87,3 +89,24 @@ def test_tendon_option_needs_elbow(tmp_path):
     assert_bad_input(
         run_main(["muscle", "--tendon", "compliant", "-o", tmp_path / "o"]), "--muscles elbow"
     )
+
+
+def test_reserve_option_needs_elbow(tmp_path):
+    assert_bad_input(run_main(["muscle", "--reserve", "1", "-o", tmp_path / "o"]), "--reserve")
+
+
+def test_reserve_carries_what_the_muscles_cannot(tmp_path):
+    """The motion refused above, solved with a reserve: muscles + reserve = ID in forces.csv."""
+    out = tmp_path / "o"
+    status, stdout, err = run_main(["muscle", "--muscles", "elbow", "--reserve", "1", "-o", out])
+    assert status == 0, err
+    assert "reserve (1 N m) up to" in stdout
+    header, rows = _read(out / "forces.csv")
+    assert header[-3:] == [
+        "elbow_torque_id_Nm",
+        "elbow_torque_muscles_Nm",
+        "elbow_torque_reserve_Nm",
+    ]
+    tid, tmus, tres = rows[:, -3], rows[:, -2], rows[:, -1]
+    assert np.abs(tmus + tres - tid).max() <= 1e-6 * np.abs(tid).max()
+    assert np.abs(tres).max() > 1.0  # the refused motion needed it

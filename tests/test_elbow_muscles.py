@@ -259,6 +259,67 @@ def test_hand_computed_qp():
     np.testing.assert_allclose(a[1], [1.0, 0.5], atol=1e-14)
 
 
+def test_hand_computed_qp_with_reserve():
+    """c = (2, 1), reserve R = 1, tau = 1: a = mu (2, 1), a_R = mu, 6 mu = 1; tau = 10 > the
+    muscles' 3: a = (1, 1) and a_R = 7 (the muscles saturate first: mu = 7 > 1/2)."""
+    a = static_optimisation(np.array([[2.0, 1.0], [2.0, 1.0]]), np.array([1.0, 10.0]), reserve=1.0)
+    np.testing.assert_allclose(a[0], np.array([2.0, 1.0, 1.0]) / 6, atol=1e-14)
+    np.testing.assert_allclose(a[1], [1.0, 1.0, 7.0], atol=1e-12)
+
+
+@pytest.fixture(scope="module")
+def thesis_with_reserve():
+    """The thesis's elbow motion (0 -> 160 deg in 1 s, 25 N forearm, 150 N hand), beyond the
+    seven muscles' capacity, with a 1 N m reserve actuator at the elbow."""
+    return analyse_elbow(DEFAULT_SUBJECT, end_deg=160.0, reserve=1.0)
+
+
+def test_reserve_closes_the_torque_on_the_thesis_motion(thesis_with_reserve):
+    res = thesis_with_reserve
+    total = res.torque_muscles + res.torque_reserve
+    assert np.abs(total - res.torque_id).max() <= 1e-6 * np.abs(res.torque_id).max()
+    assert res.activations.min() >= 0 and res.activations.max() <= 1
+    # Where the muscles at full activation fall short, the reserve carries at least the rest.
+    short = res.torque_id - res.capacity_flexion
+    over = short > 0
+    assert over.sum() > 100
+    assert np.all(res.torque_reserve[over] >= short[over] - 1e-9)
+
+
+def test_reserve_matches_slsqp(thesis_with_reserve):
+    """The closed form with a reserve against SLSQP on the same QP (reserve unbounded)."""
+    res = thesis_with_reserve
+    act = np.column_stack(
+        [
+            rigid_fibre(m, p.length, p.velocity).active
+            for m, p in zip(res.muscles, res.paths, strict=True)
+        ]
+    )
+    pas = res.forces - res.activations * act
+    for k in (50, 400, 800, 950):
+        c = np.append(res.moment_arms[k] * act[k], 1.0)
+        tau = res.torque_id[k] - res.moment_arms[k] @ pas[k]
+        sol = minimize(
+            lambda a: a @ a,
+            np.full(8, 0.1),
+            jac=lambda a: 2 * a,
+            bounds=[(0, 1)] * 7 + [(None, None)],
+            constraints=[{"type": "eq", "fun": lambda a, c=c, tau=tau: c @ a - tau}],
+            method="SLSQP",
+            options={"ftol": 1e-14, "maxiter": 500},
+        )
+        # SLSQP stops on its line search near a large optimum (cost ~ 240): check it is feasible.
+        assert abs(c @ sol.x - tau) <= 1e-8 * max(1.0, abs(tau))
+        np.testing.assert_allclose(res.activations[k], sol.x[:7], atol=1e-6)
+        np.testing.assert_allclose(res.torque_reserve[k], sol.x[7], atol=1e-5)
+
+
+def test_bad_reserve_refused():
+    for bad in (0.0, -1.0, float("nan"), float("inf"), 1e4):
+        with pytest.raises(InvalidMeasurement, match="reserve"):
+            analyse_elbow(DEFAULT_SUBJECT, reserve=bad)
+
+
 def test_unknown_muscle_and_bad_activation():
     with pytest.raises(InvalidMeasurement, match="muscle"):
         analyse_elbow(DEFAULT_SUBJECT, co_contraction={"DELT1": 0.1})

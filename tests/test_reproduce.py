@@ -59,6 +59,7 @@ def test_report_links_resolve_and_cover_every_analysis(run):
         "Head-neck-spine forces",
         "Neural-network validation",
         "Biceps brevis",
+        "Agonists and antagonists at the elbow",
         "meshcat pages",
         "Deviations from the thesis",
     ):
@@ -68,6 +69,37 @@ def test_report_links_resolve_and_cover_every_analysis(run):
     for target in targets:
         assert (out / target).is_file(), target
     assert "3.24, 4.14" in report and "| yes |" in report and "**NO**" not in report
+
+
+def test_elbow_section_beside_the_single_muscle(run):
+    """The seven-muscle section: its numbers are those of the files it wrote and of the single
+    muscle's, muscles plus reserve give the ID torque, and the antagonists' co-contraction
+    holds the triceps at 0.1."""
+    import csv
+
+    _, out = run
+    report = (out / "report.md").read_text()
+    section = report.split("## Agonists and antagonists at the elbow")[1].split("\n## ")[0]
+
+    def read(path):
+        with open(path) as f:
+            rows = list(csv.reader(f))
+        return rows[0], np.array(rows[1:], dtype=float)
+
+    header, rows = read(out / "elbow" / "forces.csv")
+    col = {h: rows[:, i] for i, h in enumerate(header)}
+    tid, tres = col["elbow_torque_id_Nm"], col["elbow_torque_reserve_Nm"]
+    assert np.abs(col["elbow_torque_muscles_Nm"] + tres - tid).max() <= 1e-9 * np.abs(tid).max()
+    assert f"the motion needs up to {tid.max():.1f} N m" in section
+    assert f"up to {np.abs(tres).max():.1f} N m." in section
+    bh, brows = read(out / "muscle" / "biceps.csv")
+    single = brows[:, bh.index("muscle_torque_Nm")].max()
+    assert f"single biceps brevis gives at most {single:.2f} N m" in section
+    ch, crows = read(out / "elbow" / "forces_co_contraction.csv")
+    for name in ("TRIlong", "TRIlat", "TRImed"):
+        np.testing.assert_allclose(crows[:, ch.index(f"{name}_activation")], 0.1, atol=1e-15)
+    # The same motion as the single muscle's: same times.
+    np.testing.assert_allclose(col["t"], brows[:, bh.index("t_s")], atol=1e-12)
 
 
 def test_reproduce_bad_cohort_writes_nothing(tmp_path):
@@ -98,13 +130,15 @@ def test_report_states_versions_and_timings(run):
     """The report names the versions it ran with and times every section."""
     from importlib.metadata import version
 
+    from humanbody.reports.reproduce import STEPS
+
     _, out = run
     report = (out / "report.md").read_text()
     assert f"Pinocchio (pin) {version('pin')}" in report
     for dist in ("numpy", "scipy", "scikit-learn"):
         assert f"{dist} {version(dist)}" in report
     sections = report.count("\n## ") - 1  # the deviations table is not timed
-    assert report.count("_Time for this section: ") == sections == 8
+    assert report.count("_Time for this section: ") == sections == len(STEPS)
 
 
 def test_report_says_where_it_differs_from_the_thesis(run):

@@ -624,13 +624,12 @@ def cmd_surrogate(args: argparse.Namespace) -> int:
 
 
 def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
-    from humanbody.anthropometry import arm26_moment_arms_opensim
     from humanbody.builders.elbow import build_elbow
     from humanbody.model import load_model
     from humanbody.motion import motion_from_trajectory
     from humanbody.muscle.biceps import ELBOW, elbow_motion
     from humanbody.muscle.elbow import analyse_elbow
-    from humanbody.reports.elbow import write_elbow
+    from humanbody.reports.elbow import arm26_reference, write_elbow
     from humanbody.subject import Subject
 
     for flag, default in (("fmax", None), ("model", "thesis"), ("activation", 1.0)):
@@ -669,27 +668,40 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
         motion=motion,
         co_contraction=co,
         chain=chain,
+        reserve=args.reserve,
     )
-    ref = arm26_moment_arms_opensim()
-    scale = chain.length("humerus") / 0.2904
-    scaled = {k: (v if k == "angle" else v * scale) for k, v in ref.items()}
-    write_elbow(res, args.output, scaled)
+    write_elbow(res, args.output, arm26_reference(chain))
     peak = res.forces.max(axis=0)
     print(
         f"elbow muscles ({res.tendon} tendon): peak ID torque {res.torque_id.max():.2f} N m, "
-        f"largest muscle-ID difference {abs(res.torque_muscles - res.torque_id).max():.2g} N m, "
+        f"largest muscle{'s+reserve' if res.reserve is not None else ''}-ID difference "
+        f"{abs(res.torque_muscles + res.torque_reserve - res.torque_id).max():.2g} N m, "
         "peak forces "
         + ", ".join(f"{n} {f:.0f} N" for n, f in zip(res.names, peak, strict=True))
+        + _reserve_summary(res)
         + f"; wrote {_shown(args, str(args.output))}"
     )
     return 0
 
 
+def _reserve_summary(res) -> str:
+    """What the reserve actuator carried, for the one-line summary ('' without one)."""
+    if res.reserve is None:
+        return ""
+    share = np.abs(res.torque_reserve) > 0.01 * np.maximum(np.abs(res.torque_id), 1.0)
+    return (
+        f"; reserve ({res.reserve:g} N m) up to {np.abs(res.torque_reserve).max():.3g} N m, "
+        f"above 1 % of the ID torque at {int(share.sum())} of {len(share)} frames"
+    )
+
+
 def cmd_muscle(args: argparse.Namespace) -> int:
     if args.muscles == "elbow":
         return _cmd_muscle_elbow(args)
-    if args.tendon != "rigid" or args.co_contraction:
-        raise UsageError("--tendon compliant and --co-contraction apply to --muscles elbow")
+    if args.tendon != "rigid" or args.co_contraction or args.reserve is not None:
+        raise UsageError(
+            "--tendon compliant, --co-contraction and --reserve apply to --muscles elbow"
+        )
     from humanbody.muscle.biceps import analyse_biceps
     from humanbody.reports.muscle import write_biceps
     from humanbody.subject import Subject
@@ -1272,6 +1284,14 @@ def _parser() -> argparse.ArgumentParser:
         action="append",
         metavar="MUSCLE=A",
         help="elbow muscles: give MUSCLE the activation A in [0, 1] (repeatable)",
+    )
+    mu.add_argument(
+        "--reserve",
+        type=float,
+        metavar="NM",
+        help="elbow muscles: add a reserve actuator of this optimal torque [N m] at the elbow "
+        "(OpenSim's convention: it shares the torque at the cost of its squared activation), "
+        "so that a motion beyond the muscles' capacity is solved rather than refused",
     )
     mu.add_argument("-o", "--output", type=Path, required=True, metavar="OUTDIR")
     mu.set_defaults(func=cmd_muscle)

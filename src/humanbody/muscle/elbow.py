@@ -44,6 +44,8 @@ from humanbody.subject import Subject
 
 Array = npt.NDArray[np.float64]
 TENDONS = ("rigid", "compliant")
+#: Largest optimal torque of a reserve actuator [N m] (``--reserve``).
+MAX_RESERVE_NM = 1000.0
 FLEXORS = ("BIClong", "BICshort", "BRA", "BRD")
 EXTENSORS = ("TRIlong", "TRIlat", "TRImed")
 
@@ -169,8 +171,54 @@ def compliant_fibre(
     return st, r
 
 
+def _kkt(cf: Array, target: Array, bounded: Array) -> Array:
+    """Minimise sum x^2 subject to sum cf x = target, 0 <= x <= 1 where ``bounded``, per row.
+
+    The Karush-Kuhn-Tucker conditions give x = clip(mu cf, 0, 1) (x = mu cf where unbounded);
+    g(mu) = sum cf x(mu) rises with mu: bracket, bisect, then solve exactly on its linear piece.
+    The caller has checked that ``target`` is reachable.
+    """
+    lo_b = np.where(bounded, 0.0, -np.inf)
+    hi_b = np.where(bounded, 1.0, np.inf)
+
+    def x_of(mu: Array) -> Array:
+        return np.clip(mu[:, None] * cf, lo_b, hi_b)
+
+    cmin = np.where(np.abs(cf) > 0, np.abs(cf), np.inf).min(axis=1)
+    bound = 1.0 / np.where(np.isfinite(cmin), cmin, 1.0)
+    free_sq = (cf**2 * ~bounded).sum(axis=1)
+    if np.any(~bounded):
+        reach = (np.abs(target) + np.abs(cf * bounded).sum(axis=1)) / np.where(
+            free_sq > 0, free_sq, 1.0
+        )
+        bound = np.maximum(bound, reach)
+    lo, hi = -bound, bound
+    for _ in range(200):
+        mu = 0.5 * (lo + hi)
+        g = (cf * x_of(mu)).sum(axis=1)
+        lo, hi = np.where(g < target, mu, lo), np.where(g < target, hi, mu)
+    mu = 0.5 * (lo + hi)
+    x = mu[:, None] * cf
+    sat = bounded & (x >= 1)
+    inner = ~bounded | ((x > 0) & ~sat)
+    den = (cf**2 * inner).sum(axis=1)
+    rest = target - (cf * sat).sum(axis=1)
+    mu_exact = np.where(den > 0, rest / np.where(den > 0, den, 1.0), mu)
+    x2 = mu_exact[:, None] * cf
+    # Keep the exact step only where it stays on the same piece.
+    inner2 = ~bounded | ((x2 > 0) & (x2 < 1))
+    same = np.all(inner2 == inner, axis=1) | (den == 0)
+    mu = np.where(same, mu_exact, mu)
+    return x_of(mu)
+
+
 def static_optimisation(
-    c: Array, tau: Array, *, fixed: Array | None = None, t: Array | None = None
+    c: Array,
+    tau: Array,
+    *,
+    fixed: Array | None = None,
+    t: Array | None = None,
+    reserve: float | None = None,
 ) -> Array:
     """Activations minimising sum a^2 with sum c a = tau, 0 <= a <= 1, frame by frame.
 
@@ -179,9 +227,14 @@ def static_optimisation(
         tau: (N,) torque the activations must give (the ID torque minus the passive torques).
         fixed: (M,) given activations (NaN = free), e.g. an antagonist's co-contraction.
         t: (N,) times, for the message.
+        reserve: Optimal torque R [N m] of a reserve actuator at the joint (OpenSim's
+            convention: torque = a_R R, a_R unbounded, a_R^2 added to the cost). With it every
+            motion is feasible and the result has M + 1 columns, the last a_R; without it a
+            motion beyond the muscles' capacity is refused.
 
     Raises:
-        MuscleCapacityExceeded: At some frames even full activation cannot give ``tau``.
+        MuscleCapacityExceeded: Without ``reserve``, at some frames even full activation
+            cannot give ``tau``.
     """
     c, tau = np.atleast_2d(np.asarray(c, dtype=float)), np.asarray(tau, dtype=float)
     n, k = c.shape
@@ -194,6 +247,13 @@ def static_optimisation(
         a[:, ~free] = fixed[~free]
         target = tau - c[:, ~free] @ fixed[~free]
     cf = c[:, free]
+    if reserve is not None:
+        cf = np.column_stack([cf, np.full(n, float(reserve))])
+        bounded = np.ones(cf.shape[1], dtype=bool)
+        bounded[-1] = False
+        x = _kkt(cf, target, bounded)
+        a[:, free] = x[:, :-1]
+        return np.column_stack([a, x[:, -1]])
     most, least = np.maximum(cf, 0).sum(axis=1), np.minimum(cf, 0).sum(axis=1)
     short = np.maximum(target - most, least - target)
     bad = np.flatnonzero(short > 1e-12 * np.maximum(1.0, np.abs(target)))
@@ -202,26 +262,7 @@ def static_optimisation(
         raise MuscleCapacityExceeded(
             "elbow_flexion_r", bad.tolist(), times, float(short[bad].max())
         )
-    # g(mu) = sum c clip(mu c, 0, 1) rises with mu; bracket, bisect, then solve the linear piece.
-    cmin = np.where(np.abs(cf) > 0, np.abs(cf), np.inf).min(axis=1)
-    bound = 1.0 / np.where(np.isfinite(cmin), cmin, 1.0)
-    lo, hi = -bound, bound
-    for _ in range(200):
-        mu = 0.5 * (lo + hi)
-        g = (cf * np.clip(mu[:, None] * cf, 0, 1)).sum(axis=1)
-        lo, hi = np.where(g < target, mu, lo), np.where(g < target, hi, mu)
-    mu = 0.5 * (lo + hi)
-    x = mu[:, None] * cf
-    sat = x >= 1
-    inner = (x > 0) & ~sat
-    den = (cf**2 * inner).sum(axis=1)
-    rest = target - (cf * sat).sum(axis=1)
-    mu_exact = np.where(den > 0, rest / np.where(den > 0, den, 1.0), mu)
-    x2 = mu_exact[:, None] * cf
-    # Keep the exact step only where it stays on the same piece.
-    same = np.all(((x2 > 0) & (x2 < 1)) == inner, axis=1) | (den == 0)
-    mu = np.where(same, mu_exact, mu)
-    a[:, free] = np.clip(mu[:, None] * cf, 0, 1)
+    a[:, free] = _kkt(cf, target, np.ones(cf.shape[1], dtype=bool))
     return a
 
 
@@ -245,6 +286,9 @@ class ElbowResult:
         tendon: ``"rigid"`` or ``"compliant"``.
         hand_load: Load in the hand [N].
         residual: Largest compliant-tendon equilibrium residual [N] (0 for rigid).
+        reserve: Optimal torque of the elbow's reserve actuator [N m], or None (no reserve).
+        torque_reserve: (N,) torque the reserve actuator gives [N m] (zeros without one);
+            ``torque_muscles + torque_reserve`` is the ID torque.
     """
 
     chain: Chain
@@ -262,6 +306,8 @@ class ElbowResult:
     tendon: str
     hand_load: float
     residual: float = 0.0
+    reserve: float | None = None
+    torque_reserve: Array | None = None
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -279,20 +325,27 @@ def analyse_elbow(
     chain: Chain | None = None,
     duration: float = 1.0,
     end_deg: float = 130.0,
+    reserve: float | None = None,
 ) -> ElbowResult:
     """Static optimisation of the seven elbow muscles (see the module docstring).
 
     ``motion`` defaults to a minimum-jerk flexion 0 -> ``end_deg`` in ``duration`` s at 1000 Hz
     (130 deg, arm26's range: beyond it the flexors are at half their optimal length and cannot
     hold even the forearm against the stretched long head of the triceps);
-    ``co_contraction`` maps muscle names to given activations.
+    ``co_contraction`` maps muscle names to given activations. ``reserve`` adds a reserve
+    actuator of that optimal torque [N m] at the elbow (OpenSim's convention, see
+    ``static_optimisation``): the muscles then share the torque with it instead of refusing a
+    motion beyond their capacity.
 
     Raises:
-        InvalidMeasurement: An unknown tendon or muscle name, an activation outside [0, 1].
+        InvalidMeasurement: An unknown tendon or muscle name, an activation outside [0, 1], a
+            reserve that is not a positive finite torque.
         MuscleCapacityExceeded: The motion needs more torque than the muscles can give.
     """
     if tendon not in TENDONS:
         raise InvalidMeasurement("tendon", tendon, accepted=" or ".join(TENDONS))
+    if reserve is not None and not (np.isfinite(reserve) and 0 < reserve <= MAX_RESERVE_NM):
+        raise InvalidMeasurement("reserve", reserve, accepted=f"in (0, {MAX_RESERVE_NM:g}] N m")
     fixed = np.full(len(ELBOW_MUSCLES), np.nan)
     for name, value in (co_contraction or {}).items():
         if name not in ELBOW_MUSCLES:
@@ -317,10 +370,15 @@ def analyse_elbow(
     states = [rigid_fibre(m, p.length, p.velocity) for m, p in zip(muscles, paths, strict=True)]
     residual = 0.0
     a = np.zeros_like(r)
+    a_reserve = np.zeros(len(r))
     for _ in range(1 if tendon == "rigid" else 30):
         act = np.column_stack([s.active for s in states])
         pas = np.column_stack([s.passive for s in states])
-        a_new = static_optimisation(r * act, tau - (r * pas).sum(axis=1), fixed=fixed, t=motion.t)
+        a_new = static_optimisation(
+            r * act, tau - (r * pas).sum(axis=1), fixed=fixed, t=motion.t, reserve=reserve
+        )
+        if reserve is not None:
+            a_new, a_reserve = a_new[:, :-1], a_new[:, -1]
         if tendon == "rigid":
             a = a_new
             break
@@ -353,6 +411,8 @@ def analyse_elbow(
         tendon,
         hand_load,
         residual,
+        reserve,
+        a_reserve * (reserve or 0.0),
     )
 
 

@@ -7,11 +7,20 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
+from humanbody.anthropometry import arm26_moment_arms_opensim
+from humanbody.body import Chain
 from humanbody.files import save_figure, write_rows
 from humanbody.muscle.elbow import ElbowResult, moment_arm_table
 
 #: Angles of ``moment_arms.csv`` [deg]: the elbow's range in steps of 1 deg.
 TABLE_ANGLES = np.arange(0.0, 161.0, 1.0)
+
+
+def arm26_reference(chain: Chain) -> dict[str, np.ndarray]:
+    """OpenSim's arm26 elbow moment arms, scaled by ``chain``'s humerus over arm26's 0.2904 m."""
+    ref = arm26_moment_arms_opensim()
+    scale = chain.length("humerus") / 0.2904
+    return {k: (v if k == "angle" else v * scale) for k, v in ref.items()}
 
 
 def elbow_figures(
@@ -43,7 +52,10 @@ def elbow_figures(
     top.set_ylabel("tendon force [N]")
     bottom.set_ylabel("activation [-]")
     bottom.set_xlabel("t [s]")
-    top.set_title(f"Static optimisation, {res.tendon} tendon, {res.hand_load:g} N in the hand")
+    reserve = f", reserve actuator {res.reserve:g} N m" if res.reserve is not None else ""
+    top.set_title(
+        f"Static optimisation, {res.tendon} tendon, {res.hand_load:g} N in the hand{reserve}"
+    )
     top.legend(fontsize=8, ncol=2)
     for a in (top, bottom):
         a.grid(True, alpha=0.3)
@@ -52,6 +64,13 @@ def elbow_figures(
     ax = fig.add_subplot()
     ax.plot(res.angle_deg, res.torque_id, label="inverse dynamics (dynamic)")
     ax.plot(res.angle_deg, res.torque_muscles, "--", label="sum of muscle moments")
+    if res.reserve is not None and res.torque_reserve is not None:
+        ax.plot(
+            res.angle_deg,
+            res.torque_reserve,
+            "-.",
+            label=f"reserve actuator (optimal torque {res.reserve:g} N m)",
+        )
     ax.plot(res.angle_deg, res.capacity_flexion, ":", label="flexors at full activation")
     ax.plot(res.angle_deg, res.capacity_extension, ":", label="extensors at full activation")
     ax.set_xlabel("elbow flexion [deg]")
@@ -80,17 +99,28 @@ def write_elbow(
             [[float(a), *row] for a, row in zip(table[0], table[1].tolist(), strict=True)],
         )
     ]
+    written.append(write_forces(res, outdir / "forces.csv"))
+    for name, fig in elbow_figures(res, table, reference).items():
+        written.append(save_figure(fig, outdir / name))
+    return written
+
+
+def write_forces(res: ElbowResult, path: Path) -> Path:
+    """``forces.csv``: t, each muscle's force and activation, the ID and muscle torques (and the
+    reserve's, when the analysis has one)."""
+    names = res.names
     header = ["t"]
     for n in names:
         header += [f"{n}_N", f"{n}_activation"]
     header += ["elbow_torque_id_Nm", "elbow_torque_muscles_Nm"]
+    reserve = res.torque_reserve if res.reserve is not None else None
+    if reserve is not None:
+        header.append("elbow_torque_reserve_Nm")
     rows = []
     for k in range(len(res.motion.t)):
         row: list[float] = [float(res.motion.t[k])]
         for i in range(len(names)):
             row += [float(res.forces[k, i]), float(res.activations[k, i])]
-        rows.append([*row, float(res.torque_id[k]), float(res.torque_muscles[k])])
-    written.append(write_rows(outdir / "forces.csv", header, rows))
-    for name, fig in elbow_figures(res, table, reference).items():
-        written.append(save_figure(fig, outdir / name))
-    return written
+        row += [float(res.torque_id[k]), float(res.torque_muscles[k])]
+        rows.append([*row, float(reserve[k])] if reserve is not None else row)
+    return write_rows(path, header, rows)

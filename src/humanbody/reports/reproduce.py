@@ -335,6 +335,104 @@ def _muscle(run: Run) -> Section:
     )
 
 
+#: Optimal torque of the elbow's reserve actuator in the report [N m]: small, so the muscles
+#: carry all they can and the reserve shows only what they cannot (OpenSim's convention).
+ELBOW_RESERVE_NM = 1.0
+#: The antagonists' activation in the co-contraction case.
+CO_CONTRACTION = 0.1
+
+
+def _elbow(run: Run) -> Section:
+    from humanbody.builders.elbow import build_elbow
+    from humanbody.muscle.biceps import elbow_motion
+    from humanbody.muscle.elbow import EXTENSORS, FLEXORS, analyse_elbow
+    from humanbody.reports.elbow import arm26_reference, write_elbow, write_forces
+
+    single = run.results["muscle"]["thesis"]  # type: ignore[index]
+    chain = build_elbow(run.subject)
+    start, end = np.degrees(single.motion.q[[0, -1], -1])
+    motion = elbow_motion(chain, float(start), float(end), duration=float(single.motion.t[-1]))
+    kw = {
+        "motion": motion,
+        "chain": chain,
+        "reserve": ELBOW_RESERVE_NM,
+        "hand_load": single.hand_load,
+        "forearm_weight": single.forearm_weight,
+    }
+    res = analyse_elbow(run.subject, **kw)
+    co = analyse_elbow(run.subject, co_contraction=dict.fromkeys(EXTENSORS, CO_CONTRACTION), **kw)
+    run.results["elbow"] = res
+    folder = run.out / "elbow"
+    files = write_elbow(res, folder, arm26_reference(chain))
+    files.append(write_forces(co, folder / "forces_co_contraction.csv"))
+    need = np.abs(res.torque_reserve) > 0.01 * np.maximum(np.abs(res.torque_id), 1.0)
+    short = res.torque_id - res.capacity_flexion
+    rows = []
+    for i, name in enumerate(res.names):
+        rows.append(
+            [
+                name,
+                "flexor" if name in FLEXORS else "extensor",
+                f"{res.moment_arms[0, i] * 1000:.1f}",
+                f"{np.abs(res.moment_arms[:, i]).max() * 1000:.1f}",
+                f"{res.forces[:, i].max():.0f}",
+                f"{res.activations[:, i].max():.2f}",
+                f"{co.activations[:, i].max():.2f}",
+            ]
+        )
+    flex = [res.names.index(n) for n in FLEXORS]
+    free = ~need & ~(np.abs(co.torque_reserve) > 0.01 * np.maximum(np.abs(co.torque_id), 1.0))
+    rise = (co.activations[free][:, flex] - res.activations[free][:, flex]).mean()
+    pngs = [p for p in files if p.suffix == ".png"]
+    return Section(
+        "Beyond the thesis (its future direction: agonists and antagonists). The seven elbow "
+        "muscles of OpenSim's arm26 (brachioradialis from Holzbaur et al. 2005), scaled to the "
+        "subject, share the inverse-dynamics elbow torque of the same motion and loads as the "
+        "single-muscle analysis above, by static optimisation (minimum sum of squared "
+        "activations, rigid tendon), with a reserve actuator of optimal torque "
+        f"{ELBOW_RESERVE_NM:g} N m at the elbow that carries what the muscles cannot.\n\n"
+        f"- The thesis's single biceps brevis gives at most {single.muscle_torque.max():.2f} N m "
+        f"at full activation; the seven muscles at full activation give up to "
+        f"{res.capacity_flexion.max():.1f} N m of flexion, and the motion needs up to "
+        f"{res.torque_id.max():.1f} N m.\n"
+        f"- The ID torque exceeds the flexors' capacity {_spans(short > 0, res)}, by up to "
+        f"{max(float(short.max()), 0.0):.1f} N m; the reserve carries more than 1 % of the "
+        f"torque {_spans(need, res)}, up to {np.abs(res.torque_reserve).max():.1f} N m.\n"
+        f"- Muscles plus reserve equal the ID torque to "
+        f"{np.abs(res.torque_muscles + res.torque_reserve - res.torque_id).max():.1g} N m.\n"
+        f"- Co-contraction: with the three triceps held at {CO_CONTRACTION:g}, the flexors' "
+        f"activations rise by {rise:.3f} on average over the frames that need no reserve.\n\n"
+        + _table(
+            [
+                "muscle",
+                "role",
+                "moment arm at 0 deg [mm]",
+                "largest |moment arm| [mm]",
+                "peak force [N]",
+                "peak activation",
+                f"peak activation, triceps at {CO_CONTRACTION:g}",
+            ],
+            rows,
+        )
+        + "\n\n"
+        + "\n".join(_img(p, run.out, f"{p.parent.name}/{p.stem}") for p in pngs),
+        tuple(files),
+    )
+
+
+def _spans(mask: np.ndarray, res) -> str:
+    """Where ``mask`` holds along an elbow result's motion, as time and angle intervals."""
+    if not mask.any():
+        return "at no frame"
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(int), [0]])))
+    t, ang = res.motion.t, res.angle_deg
+    parts = [
+        f"{t[a]:.3f}-{t[b - 1]:.3f} s ({ang[a]:.0f}-{ang[b - 1]:.0f} deg)"
+        for a, b in zip(edges[::2], edges[1::2], strict=True)
+    ]
+    return f"at {int(mask.sum())} of {len(mask)} frames: " + ", ".join(parts)
+
+
 def _falls_then_rises(y: np.ndarray) -> bool:
     """The series falls from its start to an inner minimum and rises again after it."""
     low = int(np.argmin(y))
@@ -461,6 +559,7 @@ STEPS: tuple[Step, ...] = (
     Step("spine", "Head-neck-spine forces (chapter 2)", _spine),
     Step("surrogate", "Neural-network validation (chapter 2.6)", _surrogate),
     Step("muscle", "Biceps brevis, Hill model (chapter 4.5)", _muscle),
+    Step("elbow", "Agonists and antagonists at the elbow (seven muscles)", _elbow),
     Step("fem", "Finite-element arm (chapter 4.3)", _fem),
     Step("viewer", "meshcat pages", _viewer),
 )
