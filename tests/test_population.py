@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 import threading
 import time
+import tomllib
+from importlib import resources
 
 import numpy as np
 import pytest
@@ -67,6 +69,17 @@ def test_packaged_survey_loads_with_its_citation():
     assert set(table.rows) == {Sex.FEMALE, Sex.MALE}
     only = sample_population(500, sex="female", seed=0)
     assert set(only.sex) == {"female"}
+
+
+def test_packaged_shares_are_the_survey_counts():
+    """ANSUR II's shares are its subject counts (sidecar [sample]) over their sum, to 1e-4."""
+    base = resources.files("humanbody").joinpath("data/population")
+    meta = tomllib.loads(base.joinpath("ansur2_2012.toml").read_text(encoding="utf-8"))
+    counts = {Sex(s): n for s, n in meta["sample"].items()}
+    assert f"{counts[Sex.MALE]:,} men and {counts[Sex.FEMALE]:,} women" in meta["population"]
+    table = load_population()
+    for sex, n in counts.items():
+        assert table.rows[sex].share == pytest.approx(n / sum(counts.values()), abs=0.5e-4)
 
 
 @pytest.mark.parametrize(
