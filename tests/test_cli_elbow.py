@@ -32,6 +32,7 @@ def test_files_and_columns(outdir):
     names = {p.name for p in outdir.iterdir() if not p.name.startswith(".")}
     assert names == {
         "moment_arms.csv",
+        "moment_arms_published.csv",
         "forces.csv",
         "moment_arms.png",
         "forces_activations.png",
@@ -51,6 +52,35 @@ def test_files_and_columns(outdir):
     assert np.abs(tau - tau_m).max() <= 1e-6 * np.abs(tau).max()
     acts = forces[:, 2:-2:2]
     assert acts.min() >= 0 and acts.max() <= 1
+
+
+def test_published_moment_arms_beside_ours(outdir):
+    """``moment_arms_published.csv``: ours at OpenSim's angles, arm26's and MoBL-ARMS's values
+    scaled by the subject's humerus over 0.2904 m, and ours minus each."""
+    from humanbody.anthropometry import arm26_moment_arms_opensim, holzbaur_moment_arms_opensim
+    from humanbody.builders.elbow import build_elbow
+    from humanbody.constants import DEFAULT_SUBJECT
+
+    header, table = _read(outdir / "moment_arms_published.csv")
+    col = {h: table[:, i] for i, h in enumerate(header)}
+    refs = {"arm26": arm26_moment_arms_opensim(), "holzbaur": holzbaur_moment_arms_opensim()}
+    assert np.array_equal(col["elbow_flexion_deg"], refs["holzbaur"]["angle"])
+    _, arms = _read(outdir / "moment_arms.csv")
+    at = np.searchsorted(arms[:, 0], col["elbow_flexion_deg"])
+    scale = build_elbow(DEFAULT_SUBJECT).length("humerus") / 0.2904
+    for i, n in enumerate(NAMES):
+        assert np.array_equal(col[f"{n}_humanbody_m"], arms[at, i + 1])
+        for label, ref in refs.items():
+            if n not in ref:
+                assert f"{n}_{label}_m" not in col  # arm26 has no BRD
+                continue
+            np.testing.assert_allclose(col[f"{n}_{label}_m"], ref[n] * scale, rtol=1e-12)
+            np.testing.assert_allclose(
+                col[f"{n}_{label}_diff_m"],
+                col[f"{n}_humanbody_m"] - col[f"{n}_{label}_m"],
+                atol=1e-15,
+            )
+    assert "BRD_arm26_m" not in col and "BRD_holzbaur_m" in col
 
 
 def test_default_stays_the_biceps_brevis(tmp_path):

@@ -317,6 +317,50 @@ def test_moment_arms_against_opensim_arm26():
             assert diff.max() <= (2.5e-3 if name.startswith("BIC") else 1e-3), name
 
 
+def test_moment_arms_against_opensim_holzbaur():
+    """Our seven muscles against OpenSim's on MoBL-ARMS (Holzbaur et al. 2005's geometry).
+
+    Reference: OpenSim 4.6 ``computeMomentArm`` on MoBL-ARMS 4.1, shoulder and forearm at
+    neutral, 0..130 deg (``data/anthropometry/holzbaur_moment_arms_opensim.csv``), with arm26's
+    humerus length (0.2904 m, the same in both). Tolerances, muscle by muscle, from what the
+    two geometries share (measured differences in brackets):
+
+    * TRIlong, TRIlat, TRImed: the same humerus and ulna points and TRI cylinder; only our
+      lateral elbow axis (theirs 3.5 deg off) and cylinder axis differ: 0.5 mm [0.19 mm].
+    * BRD: the same three points. Without MoBL's elbow ellipsoid (column ``BRD_nowrap``, the
+      path we model): 2 mm, the axis tilt acting on BRD's 2-4 cm lateral offsets [1.43 mm at
+      0 deg]. With it: the same from 20 deg on, where the ellipsoid no longer touches the path
+      [1.35 mm]; at 0 deg the ellipsoid holds BRD 8.7 mm further from the axis than we do.
+    * BRA: MoBL has two conditional via points active over 0..46.6 deg, we the TRI cylinder
+      (arm26's); beyond 50 deg both are the straight origin-insertion line: 0.5 mm [0.13 mm];
+      below, ours is larger by up to 5 mm [4.68 mm at 0 deg].
+    * BIClong, BICshort: MoBL's insertion is a moving point on the radius and wraps over the
+      elbow ellipsoid, ours arm26's fixed insertion: a difference stated, 4 mm [3.62 mm at
+      30 deg], not an agreement.
+    """
+    from humanbody.anthropometry import holzbaur_moment_arms_opensim
+    from humanbody.muscle.elbow import moment_arm_table
+    from humanbody.subject import Subject
+
+    chain = build_elbow(Subject(height=1.75, mass=75.0, lengths={"humerus": 0.2904}))
+    ref = holzbaur_moment_arms_opensim()
+    angle = ref["angle"]
+    _, arms = moment_arm_table(chain, angle)
+    ours = {name: arms[:, i] for i, name in enumerate(ELBOW_MUSCLES)}
+    for name in ("TRIlong", "TRIlat", "TRImed"):
+        assert np.abs(ours[name] - ref[name]).max() <= 0.5e-3, name
+    assert np.abs(ours["BRD"] - ref["BRD_nowrap"]).max() <= 2e-3
+    beyond = angle >= 20
+    assert np.abs(ours["BRD"] - ref["BRD"])[beyond].max() <= 1.5e-3
+    assert ref["BRD"][0] - ours["BRD"][0] == pytest.approx(8.7e-3, abs=0.5e-3)
+    free = angle >= 50
+    assert np.abs(ours["BRA"] - ref["BRA"])[free].max() <= 0.5e-3
+    assert (ours["BRA"] - ref["BRA"])[~free].max() <= 5e-3
+    assert ours["BRA"][0] > ref["BRA"][0]
+    for name in ("BIClong", "BICshort"):
+        assert np.abs(ours[name] - ref[name]).max() <= 4e-3, name
+
+
 @pytest.mark.parametrize(
     "subject",
     [

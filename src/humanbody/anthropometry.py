@@ -249,15 +249,29 @@ def arm26_elbow() -> tuple[
     return _read_toml("arm26_elbow"), rows
 
 
-@functools.cache
-def arm26_moment_arms_opensim() -> dict[str, npt.NDArray[np.float64]]:
-    """[Arm26MomentArmsOpenSim]_: ``"angle"`` [deg] and each muscle's elbow moment arm [m]."""
-    rows = list(csv.DictReader(io.StringIO(_read_text("arm26_moment_arms_opensim.csv"))))
+def _moment_arm_file(name: str) -> dict[str, npt.NDArray[np.float64]]:
+    rows = list(csv.DictReader(io.StringIO(_read_text(name))))
     out = {"angle": np.array([float(r["elbow_flexion_deg"]) for r in rows])}
     for col in rows[0]:
         if col.endswith("_moment_arm_m"):
             out[col.removesuffix("_moment_arm_m")] = np.array([float(r[col]) for r in rows])
     return out
+
+
+@functools.cache
+def arm26_moment_arms_opensim() -> dict[str, npt.NDArray[np.float64]]:
+    """[Arm26MomentArmsOpenSim]_: ``"angle"`` [deg] and each muscle's elbow moment arm [m]."""
+    return _moment_arm_file("arm26_moment_arms_opensim.csv")
+
+
+@functools.cache
+def holzbaur_moment_arms_opensim() -> dict[str, npt.NDArray[np.float64]]:
+    """[HolzbaurMomentArmsOpenSim]_: ``"angle"`` [deg] and the seven muscles' moment arms [m].
+
+    OpenSim 4.6 on MoBL-ARMS (Saul et al. 2015, Holzbaur et al. 2005's geometry), shoulder and
+    forearm at neutral; ``"BRD_nowrap"`` is BRD without its elbow ellipsoid.
+    """
+    return _moment_arm_file("holzbaur_moment_arms_opensim.csv")
 
 
 @functools.cache

@@ -624,12 +624,12 @@ def cmd_surrogate(args: argparse.Namespace) -> int:
 
 
 def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
-    from humanbody.anthropometry import arm26_moment_arms_opensim
+    from humanbody.anthropometry import arm26_moment_arms_opensim, holzbaur_moment_arms_opensim
     from humanbody.builders.elbow import build_elbow
     from humanbody.model import load_model
     from humanbody.motion import motion_from_trajectory
     from humanbody.muscle.biceps import ELBOW, elbow_motion
-    from humanbody.muscle.elbow import analyse_elbow
+    from humanbody.muscle.elbow import analyse_elbow, compare_moment_arms
     from humanbody.reports.elbow import write_elbow
     from humanbody.subject import Subject
 
@@ -670,10 +670,10 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
         co_contraction=co,
         chain=chain,
     )
-    ref = arm26_moment_arms_opensim()
-    scale = chain.length("humerus") / 0.2904
-    scaled = {k: (v if k == "angle" else v * scale) for k, v in ref.items()}
-    write_elbow(res, args.output, scaled)
+    comparison = compare_moment_arms(
+        chain, {"arm26": arm26_moment_arms_opensim(), "holzbaur": holzbaur_moment_arms_opensim()}
+    )
+    write_elbow(res, args.output, comparison)
     peak = res.forces.max(axis=0)
     print(
         f"elbow muscles ({res.tendon} tendon): peak ID torque {res.torque_id.max():.2f} N m, "

@@ -370,3 +370,65 @@ def moment_arm_table(chain: Chain, angles_deg: Array) -> tuple[Array, Array]:
         [_path(robot, m, q, np.zeros_like(q)).moment_arms[:, elbow] for m in elbow_muscles(chain)]
     )
     return np.asarray(angles_deg, dtype=float), arms
+
+
+@dataclass(frozen=True)
+class MomentArmComparison:
+    """Our elbow moment arms beside published (OpenSim-computed) ones at the same angles.
+
+    Attributes:
+        angles_deg: Elbow flexion [deg], the references' angles.
+        names: The seven muscles, in ``ELBOW_MUSCLES`` order.
+        ours: Our moment arms (N, 7) [m].
+        references: Label -> (N, 7) reference moment arms [m], scaled by the chain's humerus
+            over the reference's; NaN where the reference lacks the muscle.
+    """
+
+    angles_deg: Array
+    names: tuple[str, ...]
+    ours: Array
+    references: dict[str, Array]
+
+    def difference(self, label: str) -> Array:
+        """Ours minus the reference ``label`` (N, 7) [m]."""
+        return self.ours - self.references[label]
+
+    def max_abs_difference(self, label: str) -> dict[str, float]:
+        """Per muscle the largest |ours - reference| over the angles [m] (muscles it has)."""
+        d = np.abs(self.difference(label))
+        return {
+            n: float(d[:, i].max()) for i, n in enumerate(self.names) if np.isfinite(d[:, i]).all()
+        }
+
+
+def compare_moment_arms(
+    chain: Chain, references: dict[str, dict[str, Array]], reference_humerus: float = 0.2904
+) -> MomentArmComparison:
+    """Our moment arms at the references' angles beside them, scaled to the chain's humerus.
+
+    ``references``: label -> ``{"angle": deg, MUSCLE: moment arm [m], ...}`` of a model whose
+    elbow is ``reference_humerus`` below the shoulder centre (arm26 and MoBL-ARMS: 0.2904 m);
+    all references must share their angles.
+
+    Raises:
+        ValueError: The references' angles differ.
+    """
+    labels = list(references)
+    angles = np.asarray(references[labels[0]]["angle"], dtype=float)
+    for label in labels[1:]:
+        if not np.array_equal(np.asarray(references[label]["angle"], dtype=float), angles):
+            raise ValueError(f"moment-arm references {labels[0]} and {label} differ in angles")
+    scale = chain.length("humerus") / reference_humerus
+    _, ours = moment_arm_table(chain, angles)
+    refs = {
+        label: np.column_stack(
+            [
+                np.asarray(table[n], dtype=float) * scale
+                if n in table
+                else np.full(len(angles), np.nan)
+                for n in ELBOW_MUSCLES
+            ]
+        )
+        for label, table in references.items()
+    }
+    return MomentArmComparison(angles, ELBOW_MUSCLES, ours, refs)

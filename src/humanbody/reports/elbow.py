@@ -8,31 +8,80 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from humanbody.files import save_figure, write_rows
-from humanbody.muscle.elbow import ElbowResult, moment_arm_table
+from humanbody.muscle.elbow import ElbowResult, MomentArmComparison, moment_arm_table
 
 #: Angles of ``moment_arms.csv`` [deg]: the elbow's range in steps of 1 deg.
 TABLE_ANGLES = np.arange(0.0, 161.0, 1.0)
+#: How the figure names each reference of a ``MomentArmComparison`` (and its marker).
+REFERENCE_STYLE = {
+    "arm26": ("OpenSim 4.6 on arm26", "o"),
+    "holzbaur": ("OpenSim 4.6 on MoBL-ARMS (Holzbaur 2005 geometry)", "x"),
+}
+#: The reference the figure's lower panel subtracts.
+DIFFERENCE_REFERENCE = "holzbaur"
 
 
 def elbow_figures(
-    res: ElbowResult, table: tuple[np.ndarray, np.ndarray], reference: dict[str, np.ndarray] | None
+    res: ElbowResult, table: tuple[np.ndarray, np.ndarray], comparison: MomentArmComparison | None
 ) -> dict[str, Figure]:
-    """Moment arms (with OpenSim's arm26 values when given), forces and activations, moments."""
+    """Moment arms (beside the published ones when given), forces and activations, moments."""
     angles, arms = table
-    fig = Figure(figsize=(8, 5), layout="constrained")
-    ax = fig.add_subplot()
+    fig = Figure(figsize=(8, 7.5 if comparison else 5), layout="constrained")
+    if comparison is not None and DIFFERENCE_REFERENCE in comparison.references:
+        ax, low = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
+    else:
+        ax, low = fig.add_subplot(), None
+    colours = {}
     for i, name in enumerate(res.names):
         (line,) = ax.plot(angles, arms[:, i] * 1000, label=name)
-        if reference is not None and name in reference:
-            ax.plot(reference["angle"], reference[name] * 1000, "o", color=line.get_color(), ms=4)
+        colours[name] = line.get_color()
+    refs = comparison.references if comparison is not None else {}
+    for label, values in refs.items():
+        text, marker = REFERENCE_STYLE.get(label, (label, "s"))
+        for i, name in enumerate(comparison.names):  # type: ignore[union-attr]
+            if np.isfinite(values[:, i]).all():
+                ax.plot(
+                    comparison.angles_deg,
+                    values[:, i] * 1000,
+                    marker,
+                    ms=4,  # type: ignore[union-attr]
+                    color=colours.get(name, "k"),
+                    mfc="none" if marker == "o" else None,
+                )
+        ax.plot([], [], marker, color="k", mfc="none" if marker == "o" else None, label=text)
     ax.axhline(0, color="k", lw=0.5)
-    ax.set_xlabel("elbow flexion [deg]")
     ax.set_ylabel("moment arm [mm] (flexion +)")
     ax.set_title(
-        "Elbow moment arms\nlines: humanbody; dots: OpenSim 4.6 on arm26, scaled to the humerus"
+        "Elbow moment arms, shoulder and forearm at neutral\nlines: humanbody; markers: "
+        "OpenSim's models, scaled to the humerus"
     )
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, ncol=2)
+    ax.legend(fontsize=7, ncol=3)
+    if low is not None:
+        cmp = comparison
+        diff = cmp.difference(DIFFERENCE_REFERENCE) * 1000  # type: ignore[union-attr]
+        worst = cmp.max_abs_difference(DIFFERENCE_REFERENCE)  # type: ignore[union-attr]
+        for i, name in enumerate(cmp.names):  # type: ignore[union-attr]
+            low.plot(
+                cmp.angles_deg,
+                diff[:, i],
+                "-x",
+                ms=4,
+                color=colours.get(name, "k"),  # type: ignore[union-attr]
+                label=f"{name}: max {worst[name] * 1000:.1f} mm",
+            )
+        low.axhline(0, color="k", lw=0.5)
+        low.set_ylabel("humanbody - MoBL-ARMS [mm]")
+        low.set_title(
+            "Difference from Holzbaur's geometry (MoBL-ARMS): there BIC and BRD wrap over an "
+            "elbow ellipsoid\nand BRA has conditional via points below 47 deg; here they do not",
+            fontsize=9,
+        )
+        low.grid(True, alpha=0.3)
+        low.legend(fontsize=7, ncol=4)
+        low.set_xlabel("elbow flexion [deg]")
+    else:
+        ax.set_xlabel("elbow flexion [deg]")
     figs = {"moment_arms.png": fig}
     t = res.motion.t
     fig = Figure(figsize=(8, 6), layout="constrained")
@@ -64,11 +113,14 @@ def elbow_figures(
 
 
 def write_elbow(
-    res: ElbowResult, outdir: Path, reference: dict[str, np.ndarray] | None = None
+    res: ElbowResult, outdir: Path, comparison: MomentArmComparison | None = None
 ) -> list[Path]:
     """Write ``moment_arms.csv``, ``forces.csv`` and the figures into ``outdir``.
 
-    ``reference``: OpenSim's arm26 moment arms by muscle name (and ``"angle"``), drawn as dots.
+    ``comparison``: published moment arms beside ours (``muscle.elbow.compare_moment_arms``),
+    drawn as markers and written to ``moment_arms_published.csv``: per muscle ours
+    (``<M>_humanbody_m``), then per reference that has it ``<M>_<ref>_m`` and the difference
+    ours - reference ``<M>_<ref>_diff_m``.
     """
     outdir.mkdir(parents=True, exist_ok=True)
     table = moment_arm_table(res.chain, TABLE_ANGLES)
@@ -80,6 +132,17 @@ def write_elbow(
             [[float(a), *row] for a, row in zip(table[0], table[1].tolist(), strict=True)],
         )
     ]
+    if comparison is not None:
+        header, columns = ["elbow_flexion_deg"], [comparison.angles_deg]
+        for i, n in enumerate(comparison.names):
+            header.append(f"{n}_humanbody_m")
+            columns.append(comparison.ours[:, i])
+            for label, values in comparison.references.items():
+                if np.isfinite(values[:, i]).all():
+                    header += [f"{n}_{label}_m", f"{n}_{label}_diff_m"]
+                    columns += [values[:, i], comparison.ours[:, i] - values[:, i]]
+        rows = np.column_stack(columns).tolist()
+        written.append(write_rows(outdir / "moment_arms_published.csv", header, rows))
     header = ["t"]
     for n in names:
         header += [f"{n}_N", f"{n}_activation"]
@@ -91,6 +154,6 @@ def write_elbow(
             row += [float(res.forces[k, i]), float(res.activations[k, i])]
         rows.append([*row, float(res.torque_id[k]), float(res.torque_muscles[k])])
     written.append(write_rows(outdir / "forces.csv", header, rows))
-    for name, fig in elbow_figures(res, table, reference).items():
+    for name, fig in elbow_figures(res, table, comparison).items():
         written.append(save_figure(fig, outdir / name))
     return written
