@@ -343,10 +343,11 @@ CO_CONTRACTION = 0.1
 
 
 def _elbow(run: Run) -> Section:
+    from humanbody.anthropometry import arm26_moment_arms_opensim, holzbaur_moment_arms_opensim
     from humanbody.builders.elbow import build_elbow
     from humanbody.muscle.biceps import elbow_motion
-    from humanbody.muscle.elbow import EXTENSORS, FLEXORS, analyse_elbow
-    from humanbody.reports.elbow import arm26_reference, write_elbow, write_forces
+    from humanbody.muscle.elbow import EXTENSORS, FLEXORS, analyse_elbow, compare_moment_arms
+    from humanbody.reports.elbow import write_elbow, write_forces
 
     single = run.results["muscle"]["thesis"]  # type: ignore[index]
     chain = build_elbow(run.subject)
@@ -363,7 +364,10 @@ def _elbow(run: Run) -> Section:
     co = analyse_elbow(run.subject, co_contraction=dict.fromkeys(EXTENSORS, CO_CONTRACTION), **kw)
     run.results["elbow"] = res
     folder = run.out / "elbow"
-    files = write_elbow(res, folder, arm26_reference(chain))
+    comparison = compare_moment_arms(
+        chain, {"arm26": arm26_moment_arms_opensim(), "holzbaur": holzbaur_moment_arms_opensim()}
+    )
+    files = write_elbow(res, folder, comparison)
     files.append(write_forces(co, folder / "forces_co_contraction.csv"))
     need = np.abs(res.torque_reserve) > 0.01 * np.maximum(np.abs(res.torque_id), 1.0)
     short = res.torque_id - res.capacity_flexion
