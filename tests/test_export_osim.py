@@ -4,18 +4,23 @@ biceps' length and moment arms, the markers)."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pinocchio as pin
 import pytest
 
+from humanbody.anthropometry import arm26_elbow
 from humanbody.builders import BUILDERS
+from humanbody.builders.elbow import ELBOW_MUSCLES, build_elbow
 from humanbody.constants import DEFAULT_SUBJECT
 from humanbody.dynamics import spring_torques
 from humanbody.export import to_osim
 from humanbody.ik import marker_set_path, read_marker_set
 from humanbody.model import load_model
 from humanbody.muscle.biceps import muscle_exports
-from humanbody.muscle.path import path_kinematics
+from humanbody.muscle.elbow import elbow_muscles
+from humanbody.muscle.path import muscle_path, path_kinematics
 from humanbody.urdf import to_string
 from tests.cli import assert_bad_input, run_main
 from tests.subjects import short_female, tall_measured
@@ -202,3 +207,101 @@ def test_init_system_logs_nothing_but_info(kind, tmp_path, capfd):
     _opensim(robot, tmp_path, markers)
     out, err = capfd.readouterr()
     assert "[warning]" not in out + err and "[error]" not in out + err, out + err
+
+
+def _elbow_osim(chain, tmp_path, names=None):
+    robot = load_model(chain)
+    exports = muscle_exports(robot.metadata)
+    if names is not None:
+        exports = {k: v for k, v in exports.items() if k in names}
+    path = tmp_path / "elbow.osim"
+    path.write_text(to_osim(chain, exports))
+    model = osim.Model(str(path))
+    for i in range(model.getMuscles().getSize()):
+        osim.DeGrooteFregly2016Muscle.safeDownCast(
+            model.getMuscles().get(i)
+        ).set_ignore_tendon_compliance(True)
+    return robot, model, model.initSystem()
+
+
+def test_elbow_export_carries_points_wrap_and_parameters(tmp_path):
+    """Every path point on its body, the TRI cylinder with the side of our fixed-side wrap,
+    pennation and the tendon's k_T (the paths' numbers: the registry's export_vs_engines rows)."""
+    chain = build_elbow(DEFAULT_SUBJECT)
+    _, model, _ = _elbow_osim(chain, tmp_path, ELBOW_MUSCLES)
+    meta, _ = arm26_elbow()
+    bodies = {"thesis_0": "ground", "humerus": "humerus", "forearm": "forearm"}
+    for m in elbow_muscles(chain):
+        muscle = osim.DeGrooteFregly2016Muscle.safeDownCast(model.getMuscles().get(m.name))
+        points = muscle.getGeometryPath().getPathPointSet()
+        assert points.getSize() == len(m.frames)
+        links = [j.parent for f in m.frames for j in chain.joints if j.child == f]
+        for i, link in enumerate(links):
+            assert points.get(i).getParentFrame().getName() == bodies[link]
+        assert (
+            muscle.getPennationAngleAtOptimalFiberLength()
+            == meta["muscles"][m.name]["parameters"][3]
+        )
+        assert muscle.getMaxIsometricForce() == m.params.max_isometric_force
+        assert muscle.getOptimalFiberLength() == m.params.optimal_fiber_length
+        assert muscle.getTendonSlackLength() == m.params.tendon_slack_length
+        k_t = np.log(1.25 / 0.2) / (1 + muscle.get_tendon_strain_at_one_norm_force() - 0.995)
+        assert k_t == pytest.approx(35.0, rel=1e-12)
+        wraps = muscle.getGeometryPath().getWrapSet()
+        assert wraps.getSize() == (1 if m.wrap else 0)
+        if m.wrap:
+            cylinder = osim.WrapCylinder.safeDownCast(wraps.get(0).getWrapObject())
+            # Wrap frame: x distal, y anterior, z lateral. Triceps behind, BRA in front.
+            assert cylinder.get_quadrant() == ("+y" if m.name == "BRA" else "-y")
+            assert cylinder.get_radius() == m.wrap[1]
+            assert cylinder.getFrame().getName() == "humerus"
+
+
+def test_elbow_bra_wrap_difference_is_the_axial_offset(tmp_path):
+    """OpenSim's BRA path over the wrap is longer than ours (ours is the shortest path round
+    the cylinder) by at most 2e-6 m; with BRA's insertion moved to its origin's level along the
+    axis, OpenSim 4.6's single-wrap tangent points are exact and the two agree to 1e-12 m."""
+    chain = build_elbow(DEFAULT_SUBJECT)
+    angles = np.radians(np.linspace(0.0, 130.0, 27))
+
+    def gaps(chain):
+        robot, model, state = _elbow_osim(chain, tmp_path, ("BRA",))
+        (m,) = [m for m in elbow_muscles(chain) if m.name == "BRA"]
+        q = np.zeros((len(angles), robot.model.nq))
+        q[:, 2] = angles
+        ours = muscle_path(robot, m.frames, q, wrap=m.wrap, muscle=m.name)
+        muscle = model.getMuscles().get("BRA")
+        elbow = model.getCoordinateSet().get("elbow_flexion_r")
+        out = []
+        for k, angle in enumerate(angles):
+            elbow.setValue(state, angle)
+            out.append(
+                (
+                    muscle.getLength(state) - ours.length[k],
+                    muscle.computeMomentArm(state, elbow) - ours.moment_arms[k, 2],
+                    ours.wrapped[k],
+                )
+            )
+        return np.array(out)
+
+    offset = gaps(chain)
+    assert offset[:, 2].any() and not offset[:, 2].all()
+    assert offset[:, 0].min() >= -1e-12 and 1e-7 < offset[:, 0].max() <= 2e-6
+    robot = load_model(chain)
+    data = robot.model.createData()
+    pin.framesForwardKinematics(robot.model, data, np.zeros(robot.model.nq))
+    wrap = data.oMf[robot.model.getFrameId("TRI_wrap")]
+    level = [
+        (wrap.inverse() * data.oMf[robot.model.getFrameId(f)]).translation[2]
+        for f in ("BRA_P1", "BRA_P2")
+    ]
+    forearm = data.oMf[robot.model.getFrameId("forearm")].rotation
+    shift = forearm.T @ wrap.rotation @ np.array([0.0, 0.0, level[0] - level[1]])
+    assert abs(level[0] - level[1]) > 5e-3
+    joints = tuple(
+        dataclasses.replace(j, xyz=tuple(np.array(j.xyz) + shift)) if j.child == "BRA_P2" else j
+        for j in chain.joints
+    )
+    flat = gaps(dataclasses.replace(chain, joints=joints))
+    assert flat[:, 2].any()
+    assert np.abs(flat[:, :2]).max() <= 1e-12

@@ -1537,3 +1537,412 @@ CONTROLS = (
         "Pinocchio's elbow moved 5 mm (our fibre length with it)",
     ),
 )
+
+
+# --- issue 14: the elbow muscles' exported paths, and static optimisation against OpenSim's --
+#: Muscles whose exported path wraps over the elbow cylinder with its two ends offset along the
+#: axis by more than a few millimetres (BRA: 7.6 mm for the reference humerus).
+AXIAL_OFFSET_WRAPS = ("BRA",)
+#: Elbow angles of the path comparison [deg] (arm26's range).
+ELBOW_PATH_ANGLES = np.linspace(0.0, 130.0, 66)
+#: Our path against OpenSim's where the wrap's ends lie (almost) at one axial level: the
+#: triceps (0.9 mm apart) reach 2.4e-8 m in length and 3.9e-7 m in moment arm [m].
+ELBOW_PATH_TOL = 1e-6
+#: BRA: OpenSim's path is longer by up to 1.7e-6 m, its moment arm larger by up to 8.9e-6 m
+#: while it wraps (elbow below 45 deg); exact (1e-16) with the offset removed (tests) [m].
+ELBOW_WRAP_OFFSET_TOL = 1e-5
+
+
+def _elbow_osim_model(chain: Chain, robot: RobotModel, names: Sequence[str]) -> Any:
+    """The exported ``.osim`` of ``chain`` with the muscles ``names`` (rigid tendons), loaded."""
+    import tempfile
+    from pathlib import Path
+
+    import opensim as osim
+
+    from humanbody.export import to_osim
+    from humanbody.files import write_text
+    from humanbody.muscle.biceps import muscle_exports
+
+    exports = {k: v for k, v in muscle_exports(robot.metadata).items() if k in names}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "model.osim"
+        write_text(path, to_osim(chain, exports))
+        model = osim.Model(str(path))
+    for i in range(model.getMuscles().getSize()):
+        muscle = osim.DeGrooteFregly2016Muscle.safeDownCast(model.getMuscles().get(i))
+        muscle.set_ignore_tendon_compliance(True)
+    return model
+
+
+def osim_elbow_paths_vs_ours(
+    perturb: Perturbation = None,
+    part: str = "level",
+    subjects: Subjects = VERIFY_SUBJECTS[:1],
+) -> float:
+    """The exported elbow muscles' ``getLength`` and ``computeMomentArm`` (every coordinate) in
+    OpenSim over :data:`ELBOW_PATH_ANGLES` against ``muscle.path.muscle_path`` on our (perhaps
+    perturbed) model, max difference [m]: ``level``, the muscles whose wrap ends lie at about
+    one axial level (and those without a wrap); ``offset``, :data:`AXIAL_OFFSET_WRAPS`."""
+    from humanbody.builders.elbow import build_elbow
+    from humanbody.muscle.elbow import elbow_muscles
+    from humanbody.muscle.path import muscle_path
+
+    worst = 0.0
+    for subject, table in subjects:
+        chain = build_elbow(subject, table=table)
+        robot = _robot(chain, perturb)
+        muscles = [
+            m for m in elbow_muscles(chain) if (m.name in AXIAL_OFFSET_WRAPS) == (part == "offset")
+        ]
+        model = _elbow_osim_model(chain, robot, [m.name for m in muscles])
+        state = model.initSystem()
+        coords = model.getCoordinateSet()
+        elbow = robot.model.joints[robot.model.getJointId("elbow_flexion_r")].idx_q
+        q = np.zeros((len(ELBOW_PATH_ANGLES), robot.model.nq))
+        q[:, elbow] = np.radians(ELBOW_PATH_ANGLES)
+        joints = {n: robot.model.joints[robot.model.getJointId(n)] for n in robot.joint_names}
+        paths = [muscle_path(robot, m.frames, q, wrap=m.wrap, muscle=m.name) for m in muscles]
+        for k in range(len(q)):
+            for name, j in joints.items():
+                coords.get(name).setValue(state, q[k, j.idx_q], False)
+            model.realizePosition(state)
+            for m, p in zip(muscles, paths, strict=True):
+                muscle = model.getMuscles().get(m.name)
+                worst = max(worst, abs(muscle.getLength(state) - p.length[k]))
+                for name, j in joints.items():
+                    arm = muscle.computeMomentArm(state, coords.get(name))
+                    worst = max(worst, abs(arm - p.moment_arms[k, j.idx_v]))
+    return worst
+
+
+REGISTRY = (
+    *REGISTRY,
+    CrossCheck(
+        "elbow: exported .osim paths (via points, wrap) vs muscle.path [m]",
+        "export_vs_engines",
+        "OpenSim's GeometryPath getLength and computeMomentArm of BIClong, BICshort, BRD and "
+        "the triceps (PathPoints, WrapCylinder with a quadrant) over 0-130 deg",
+        ELBOW_PATH_TOL,
+        "m",
+        "measured 3.9e-7 m: OpenSim 4.6 does not adjust a single wrap's tangent points to the "
+        "helix (the triceps' wrap ends are 0.9 mm apart along the axis) (docs/export.md)",
+        lambda p: osim_elbow_paths_vs_ours(p, "level"),
+    ),
+    CrossCheck(
+        "elbow: exported .osim BRA path over the wrap, ends offset along the axis [m]",
+        "export_vs_engines",
+        "OpenSim's GeometryPath getLength and computeMomentArm of BRA over 0-130 deg",
+        ELBOW_WRAP_OFFSET_TOL,
+        "m",
+        "measured 8.9e-6 m: OpenSim 4.6 does not adjust a single wrap's tangent points to the "
+        "helix; BRA's wrap ends are 7.6 mm apart along the axis (docs/export.md)",
+        lambda p: osim_elbow_paths_vs_ours(p, "offset"),
+    ),
+)
+
+CONTROLS = (
+    *CONTROLS,
+    NegativeControl(
+        "elbow: exported .osim paths (via points, wrap) vs muscle.path [m]",
+        shift_joint("elbow_flexion_r", (1e-4, 0.0, 0.0)),
+        "Pinocchio's elbow moved 0.1 mm (the forearm's points with it)",
+    ),
+    NegativeControl(
+        "elbow: exported .osim BRA path over the wrap, ends offset along the axis [m]",
+        shift_joint("elbow_flexion_r", (1e-4, 0.0, 0.0)),
+        "Pinocchio's elbow moved 0.1 mm (BRA's insertion with it)",
+    ),
+)
+
+
+#: The motion of the static-optimisation comparison: minimum-jerk elbow flexion 0 -> 110 deg in
+#: 3 s (1000 Hz: OpenSim splines it), a hand load of 50 N, OpenSim's SO every 0.1 s.
+ELBOW_SO_MOTION = (0.0, 110.0, 3.0)
+ELBOW_SO_HAND_LOAD = 50.0
+ELBOW_SO_EVERY = 100
+#: Ours with OpenSim's treatment (its curve constants, no passive force, no cos(pennation) on
+#: the active force) against OpenSim's StaticOptimization: BRA's moment arm is up to 9e-6 m
+#: (0.07 %) larger in OpenSim while it wraps (``ELBOW_WRAP_OFFSET_TOL``), which moves the
+#: activations by up to 0.0007 a <= 3e-4 (a <= 0.4 there); IPOPT leaves ~5e-6 on the triceps'
+#: bound a = 0. Measured 7.7e-5 [-].
+ELBOW_SO_TOL = 3e-4
+#: Ours as analysed (the paper's constants, passive forces, the active force along the tendon
+#: times cos(pennation)) against OpenSim's StaticOptimization: measured 0.083 (BRA) [-].
+ELBOW_SO_DIFFERENCE = 0.1
+
+
+def opensim_degroote_active(l_norm: Any, v_norm: Any) -> npt.NDArray[np.float64]:
+    """f_L(l) f_V(v) of OpenSim's ``DeGrooteFregly2016Muscle`` by hand (:data:`OSIM_DG_B`,
+    :data:`OSIM_DG_D`) [-]."""
+    x = np.asarray(l_norm, dtype=float)
+    f_l = sum(b1 * np.exp(-0.5 * ((x - b2) / (b3 + b4 * x)) ** 2) for b1, b2, b3, b4 in OSIM_DG_B)
+    d1, d2, d3, d4 = OSIM_DG_D
+    y = d2 * np.asarray(v_norm, dtype=float) + d3
+    return np.asarray(f_l * (d1 * np.log(y + np.sqrt(y**2 + 1)) + d4))
+
+
+@dataclass(frozen=True)
+class ElbowSoCase:
+    """The static-optimisation comparison's model and motion (unloaded and loaded chains)."""
+
+    chain: Chain
+    loaded: Chain
+    t: npt.NDArray[np.float64]
+    q: npt.NDArray[np.float64]
+    v: npt.NDArray[np.float64]
+    a: npt.NDArray[np.float64]
+    frames: npt.NDArray[np.int64]
+
+
+def elbow_so_case(subject: Subject, table: str) -> ElbowSoCase:
+    """:data:`ELBOW_SO_MOTION` on the elbow chain of ``subject`` with the forearm's weight and
+    :data:`ELBOW_SO_HAND_LOAD` (``muscle.biceps.with_loads``: a point mass at the hand)."""
+    from humanbody.builders.elbow import build_elbow
+    from humanbody.constants import FOREARM_WEIGHT_N
+    from humanbody.muscle.biceps import elbow_motion, with_loads
+
+    chain = build_elbow(subject, table=table)
+    loaded = with_loads(chain, FOREARM_WEIGHT_N, ELBOW_SO_HAND_LOAD)
+    start, end, duration = ELBOW_SO_MOTION
+    motion = elbow_motion(chain, start, end, duration=duration, rate=1000.0)
+    robot = load_model(chain)
+    q = robot.configuration(motion.q, motion.joints)
+    v, a = robot.tangent(motion.v, motion.joints), robot.tangent(motion.a, motion.joints)
+    frames = np.arange(0, len(motion.t), ELBOW_SO_EVERY)
+    return ElbowSoCase(chain, loaded, motion.t, q, v, a, frames)
+
+
+@functools.lru_cache(maxsize=4)
+def opensim_static_optimisation(
+    subject: Subject, table: str
+) -> tuple[tuple[str, ...], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """OpenSim 4.6's ``StaticOptimization`` on the exported, loaded elbow model along
+    :func:`elbow_so_case`: activation exponent 2, ``use_muscle_physiology`` on, the model's
+    seven muscles as the only actuators (rigid tendons), the shoulder's coordinates locked (our
+    static optimisation shares the elbow's torque only), driven through ``begin``/``step`` with
+    our exact states (q and u at 1000 Hz; OpenSim splines u for the target acceleration).
+    Returns the muscle names, the activations and the forces (``ForceReporter``) at the
+    case's frames."""
+    import opensim as osim
+
+    from humanbody.builders.elbow import ELBOW_MUSCLES
+
+    case = elbow_so_case(subject, table)
+    robot = load_model(case.loaded)
+    model = _elbow_osim_model(case.loaded, robot, ELBOW_MUSCLES)
+    for name in robot.joint_names:
+        if name != "elbow_flexion_r":
+            model.getCoordinateSet().get(name).set_locked(True)
+    so = osim.StaticOptimization()
+    so.setActivationExponent(2.0)
+    so.setUseMusclePhysiology(True)
+    so.setUseModelForceSet(True)
+    so.setConvergenceCriterion(1e-10)
+    model.addAnalysis(so)
+    state = model.initSystem()
+    names = [model.getStateVariableNames().get(i) for i in range(model.getNumStateVariables())]
+    joints = {n: robot.model.joints[robot.model.getJointId(n)] for n in robot.joint_names}
+    columns = {}
+    for name, j in joints.items():
+        columns[f"/jointset/{name}/{name}/value"] = case.q[:, j.idx_q]
+        columns[f"/jointset/{name}/{name}/speed"] = case.v[:, j.idx_v]
+    labels = osim.ArrayStr()
+    labels.append("time")
+    for n in names:
+        labels.append(n)
+    store = osim.Storage()
+    store.setColumnLabels(labels)
+    table_ = np.column_stack(
+        [columns.get(n, np.full(len(case.t), 0.5)) for n in names]  # activations: unused
+    )
+    for k, t in enumerate(case.t):
+        store.append(float(t), osim.Vector(table_[k].tolist()))
+    so.setStatesStore(store)
+    level = osim.Logger.getLevelString()
+    osim.Logger.setLevelString("Warn")  # SO logs a line per frame at Info
+    try:
+        for step, k in enumerate(case.frames):
+            state.setTime(float(case.t[k]))
+            model.setStateVariableValues(state, osim.Vector(table_[k].tolist()))
+            if step == 0:
+                so.begin(state)
+            else:
+                so.step(state, step)
+    finally:
+        osim.Logger.setLevelString(level)
+
+    def rows(storage: Any) -> npt.NDArray[np.float64]:
+        width = storage.getColumnLabels().getSize() - 1
+        return np.array(
+            [
+                [storage.getStateVector(r).getData().get(c) for c in range(width)]
+                for r in range(storage.getSize())
+            ]
+        )
+
+    act, force = so.getActivationStorage(), so.getForceStorage()
+    labels_out = tuple(act.getColumnLabels().get(i) for i in range(1, 8))
+    force_labels = tuple(force.getColumnLabels().get(i) for i in range(1, 8))
+    if force_labels != labels_out:
+        raise ValueError(f"OpenSim's forces are of {force_labels}, not {labels_out}")
+    return labels_out, rows(act), rows(force)
+
+
+@dataclass(frozen=True)
+class ElbowSoComparison:
+    """Ours and OpenSim's static optimisation at the frames of :func:`elbow_so_case`.
+
+    Attributes:
+        angle_deg: (N,) elbow flexion [deg].
+        ours: (N, 7) our activations.
+        theirs: (N, 7) OpenSim's activations.
+        ours_force: (N, 7) our muscle forces [N].
+        theirs_force: (N, 7) OpenSim's forces [N].
+        fmax: (7,) maximum isometric forces [N].
+    """
+
+    angle_deg: npt.NDArray[np.float64]
+    ours: npt.NDArray[np.float64]
+    theirs: npt.NDArray[np.float64]
+    ours_force: npt.NDArray[np.float64]
+    theirs_force: npt.NDArray[np.float64]
+    fmax: npt.NDArray[np.float64]
+
+
+def elbow_so_comparison(
+    perturb: Perturbation, part: str, subject: Subject, table: str
+) -> ElbowSoComparison:
+    """Our static optimisation (``muscle.elbow.static_optimisation``) on the perhaps perturbed
+    loaded model along :func:`elbow_so_case` beside :func:`opensim_static_optimisation`.
+
+    ``explained``: our paths and ID torque with OpenSim's treatment of the muscles (its curve
+    constants, :func:`opensim_degroote_active`; no passive force; the active fibre force
+    F_max a f_L f_V applied along the tendon without cos(pennation), as OpenSim 4.6's
+    ``DeGrooteFregly2016Muscle.calcInextensibleTendonActiveFiberForce`` gives it); ``raw``:
+    ours as ``muscle.elbow.analyse_elbow`` computes it (the paper's curves, passive forces,
+    cos(pennation)).
+    """
+    from humanbody.builders.elbow import ELBOW_MUSCLES
+    from humanbody.dynamics import rnea
+    from humanbody.muscle.biceps import HANGING_GRAVITY
+    from humanbody.muscle.elbow import elbow_muscles, rigid_fibre, static_optimisation
+    from humanbody.muscle.path import muscle_path
+
+    names, theirs_a, theirs_f = opensim_static_optimisation(subject, table)
+    if names != ELBOW_MUSCLES:
+        raise ValueError(f"OpenSim's activations are of {names}, not {ELBOW_MUSCLES}")
+    case = elbow_so_case(subject, table)
+    robot = _robot(case.loaded, perturb)
+    q, v, a = (x[case.frames] for x in (case.q, case.v, case.a))
+    elbow = robot.model.joints[robot.model.getJointId("elbow_flexion_r")]
+    tau = rnea(robot, q, v, a, gravity=HANGING_GRAVITY)[:, elbow.idx_v]
+    muscles = elbow_muscles(case.chain)
+    act, pas, arms = [], [], []
+    for m in muscles:
+        path = muscle_path(robot, m.frames, q, v, wrap=m.wrap, muscle=m.name)
+        state = rigid_fibre(m, path.length, path.velocity)
+        arms.append(path.moment_arms[:, elbow.idx_v])
+        if part == "explained":
+            v_norm = path.velocity * state.cos_pennation / m.params.v_max
+            fl_fv = opensim_degroote_active(state.l_norm, v_norm)
+            act.append(m.params.max_isometric_force * fl_fv)
+            pas.append(np.zeros_like(fl_fv))
+        else:
+            act.append(state.active)
+            pas.append(state.passive)
+    r, f_act, f_pas = np.column_stack(arms), np.column_stack(act), np.column_stack(pas)
+    ours = static_optimisation(r * f_act, tau - (r * f_pas).sum(axis=1), t=case.t[case.frames])
+    return ElbowSoComparison(
+        np.degrees(q[:, elbow.idx_q]),
+        ours,
+        theirs_a,
+        ours * f_act + f_pas,
+        theirs_f,
+        np.array([m.params.max_isometric_force for m in muscles]),
+    )
+
+
+def elbow_so_vs_opensim(
+    perturb: Perturbation = None,
+    part: str = "explained",
+    quantity: str = "activation",
+    subjects: Subjects = VERIFY_SUBJECTS[:1],
+) -> float:
+    """Max difference of :func:`elbow_so_comparison`'s activations [-] (``quantity="force"``:
+    of the muscle forces / F_max) over ``subjects``."""
+    worst = 0.0
+    for subject, table in subjects:
+        c = elbow_so_comparison(perturb, part, subject, table)
+        if quantity == "activation":
+            worst = max(worst, float(np.abs(c.ours - c.theirs).max()))
+        else:
+            worst = max(worst, float((np.abs(c.ours_force - c.theirs_force) / c.fmax).max()))
+    return worst
+
+
+FAMILIES["static_optimisation_vs_opensim"] = (
+    "static optimisation of the elbow muscles against OpenSim's StaticOptimization"
+)
+
+_SO_SOURCE = (
+    "BRA's moment arm 0.07 % larger in OpenSim while it wraps: <= 0.0007 a <= 3e-4; IPOPT "
+    "~5e-6 at a = 0 (docs/muscle.md); measured 7.7e-5"
+)
+
+REGISTRY = (
+    *REGISTRY,
+    CrossCheck(
+        "elbow: static optimisation with OpenSim's muscle treatment vs StaticOptimization "
+        "activations [-]",
+        "static_optimisation_vs_opensim",
+        "OpenSim's StaticOptimization (exponent 2, muscle physiology, no reserves, shoulder "
+        "locked) on the exported loaded elbow model along 0-110 deg in 3 s, 50 N in the hand",
+        ELBOW_SO_TOL,
+        "-",
+        _SO_SOURCE,
+        lambda p: elbow_so_vs_opensim(p, "explained", "activation"),
+    ),
+    CrossCheck(
+        "elbow: static optimisation with OpenSim's muscle treatment vs StaticOptimization "
+        "forces [F_max]",
+        "static_optimisation_vs_opensim",
+        "OpenSim's StaticOptimization forces (ForceReporter) along the same motion",
+        ELBOW_SO_TOL,
+        "F_max",
+        _SO_SOURCE,
+        lambda p: elbow_so_vs_opensim(p, "explained", "force"),
+    ),
+    CrossCheck(
+        "elbow: static optimisation as analysed vs StaticOptimization activations [-]",
+        "static_optimisation_vs_opensim",
+        "OpenSim's StaticOptimization along the same motion against muscle.elbow's own "
+        "treatment (the paper's curves, passive forces, cos(pennation))",
+        ELBOW_SO_DIFFERENCE,
+        "-",
+        "the paper's constants against OpenSim's re-fits, passive forces and cos(pennation), "
+        "which OpenSim's SO leaves out (docs/muscle.md); measured 0.083",
+        lambda p: elbow_so_vs_opensim(p, "raw", "activation"),
+    ),
+)
+
+CONTROLS = (
+    *CONTROLS,
+    NegativeControl(
+        "elbow: static optimisation with OpenSim's muscle treatment vs StaticOptimization "
+        "activations [-]",
+        scale_mass("elbow_flexion_r", 1.01),
+        "Pinocchio's forearm and hand load 1 % heavier than the exported ones",
+    ),
+    NegativeControl(
+        "elbow: static optimisation with OpenSim's muscle treatment vs StaticOptimization "
+        "forces [F_max]",
+        scale_mass("elbow_flexion_r", 1.01),
+        "Pinocchio's forearm and hand load 1 % heavier than the exported ones",
+    ),
+    NegativeControl(
+        "elbow: static optimisation as analysed vs StaticOptimization activations [-]",
+        scale_mass("elbow_flexion_r", 1.3),
+        "Pinocchio's forearm and hand load 30 % heavier than the exported ones",
+    ),
+)

@@ -63,12 +63,18 @@ class MuscleExport:
         optimal_fiber_length: l_opt [m].
         tendon_slack_length: l_s [m].
         max_contraction_velocity: v_max [l_opt/s].
+        pennation_angle: Pennation angle at the optimal fibre length [rad] (OpenSim only;
+            MuJoCo's muscles have none).
+        tendon_stiffness: De Groote et al. (2016)'s tendon k_T, or None for OpenSim's default
+            (OpenSim only; written as the tendon strain at one normalised force).
     """
 
     max_isometric_force: float
     optimal_fiber_length: float
     tendon_slack_length: float
     max_contraction_velocity: float = 10.0
+    pennation_angle: float = 0.0
+    tendon_stiffness: float | None = None
 
 
 @dataclass(frozen=True)
@@ -163,6 +169,16 @@ class _Urdf:
             out = _rotation(_floats(j.rpy)) @ out + _floats(j.xyz)
             link = j.parent
         return out
+
+    def rest_pose(self, link: str) -> tuple[Array, Array]:
+        """World rotation and position of ``link``'s frame at the neutral configuration."""
+        rot, pos = np.eye(3), np.zeros(3)
+        while link in self.by_child:
+            j = self.by_child[link]
+            r = _rotation(_floats(j.rpy))
+            rot, pos = r @ rot, r @ pos + _floats(j.xyz)
+            link = j.parent
+        return rot, pos
 
     def inertial(self, link: str) -> tuple[str, str, str, tuple[str, ...]] | None:
         """(xyz, rpy, mass, (ixx, iyy, izz, ixy, ixz, iyz)) texts, or None."""
@@ -470,6 +486,70 @@ def _custom_joint(joints: ET.Element, j: _Joint, parent_path: str) -> None:
             _sub(f, "value", "0")
 
 
+#: OpenSim's wrap cylinders are finite, ours infinite: the exported length [m] is longer than
+#: any limb's path needs (a wrapped segment's tangent points lie between its end points along
+#: the axis).
+OSIM_WRAP_LENGTH = 0.5
+#: OpenSim's quadrants, by the angle of their half-plane's direction about the cylinder's z.
+_QUADRANTS = (("+x", 0.0), ("+y", math.pi / 2), ("-x", math.pi), ("-y", -math.pi / 2))
+#: De Groote et al. (2016)'s tendon curve f_T = c1 exp(k_T (l - c2)) - c3.
+_DG_TENDON_C = (0.2, 0.995, 0.25)
+
+
+def tendon_strain_at_one_norm_force(k_t: float) -> float:
+    """OpenSim's ``tendon_strain_at_one_norm_force`` of a tendon stiffness k_T: the strain at
+    which c1 exp(k_T (1 + strain - c2)) - c3 = 1, ln((1 + c3) / c1) / k_T + c2 - 1 (OpenSim's
+    ``DeGrooteFregly2016Muscle`` computes k_T back from it)."""
+    c1, c2, c3 = _DG_TENDON_C
+    return math.log((1 + c3) / c1) / k_t + c2 - 1
+
+
+def _quadrant(urdf: _Urdf, wrap_frame: str, origin: str, sense: int) -> str:
+    """OpenSim's quadrant of our fixed-side wrap (``muscle.path.cylinder_segment``).
+
+    Ours fixes the sense of travel about the cylinder's z axis from origin to insertion; OpenSim
+    fixes a half-space of the cylinder's frame. A path that leaves the origin's side of the axis
+    travelling counter-clockwise (``sense`` +1) goes round the half-space a quarter turn
+    counter-clockwise from the origin's direction (at the neutral configuration); the quadrant is
+    the axis nearest to that direction. ``sense`` 0 (the shorter way) is OpenSim's ``all``.
+    """
+    if sense == 0:
+        return "all"
+    rot, centre = urdf.rest_pose(wrap_frame)
+    _, point = urdf.rest_pose(origin)
+    local = rot.T @ (point - centre)
+    angle = math.atan2(local[1], local[0]) + math.copysign(math.pi / 2, sense)
+
+    def gap(target: float) -> float:
+        return abs((angle - target + math.pi) % (2 * math.pi) - math.pi)
+
+    return min(_QUADRANTS, key=lambda q: gap(q[1]))[0]
+
+
+def _wrap_cylinder(
+    urdf: _Urdf,
+    anchors: dict[str, tuple[str, Array, Array]],
+    elements: dict[str, ET.Element],
+    wrap: Any,
+    quadrant: str,
+) -> str:
+    """Add a ``WrapCylinder`` for ``wrap`` with ``quadrant`` to its body; returns its name."""
+    body_path, rot, pos = anchors[wrap.frame]
+    name = wrap.name if quadrant == "all" else f"{wrap.name}_{quadrant.replace('+', 'pos_')}"
+    name = name.replace("-", "neg_")
+    body = elements[body_path]
+    objects = body.find("WrapObjectSet/objects")
+    if objects is None:
+        objects = _sub(_sub(body, "WrapObjectSet", name="wrapobjectset"), "objects")
+    cylinder = _sub(objects, "WrapCylinder", name=name)
+    _sub(cylinder, "xyz_body_rotation", _vec(_body_xyz(rot)))
+    _sub(cylinder, "translation", _vec(pos))
+    _sub(cylinder, "quadrant", quadrant)
+    _sub(cylinder, "radius", _num(wrap.radius))
+    _sub(cylinder, "length", _num(OSIM_WRAP_LENGTH))
+    return name
+
+
 def osim_element(
     source: str | Path | Chain | RobotModel,
     muscles: dict[str, MuscleExport] | None = None,
@@ -504,19 +584,30 @@ def osim_element(
     doc = ET.Element("OpenSimDocument", Version="40000")
     model = _sub(doc, "Model", name=urdf.name)
     _sub(model, "gravity", "0 0 -9.81")
-    _sub(model, "Ground", name="ground")
+    ground = _sub(model, "Ground", name="ground")
     bodies = _sub(_sub(model, "BodySet", name="bodyset"), "objects")
     jointset = _sub(_sub(model, "JointSet", name="jointset"), "objects")
     components = ET.Element("components")
     paths = {urdf.root: "/ground"}
+    # Each link's frame in the body (or ground) it is fixed to: (body path, rotation, origin).
+    anchors: dict[str, tuple[str, Array, Array]] = {urdf.root: ("/ground", np.eye(3), np.zeros(3))}
+    elements = {"/ground": ground}
 
     def add(j: _Joint) -> None:
         inertial = urdf.inertial(j.child)
         if j.type == "fixed" and inertial is None:
             _offset_frame(components, j.child, paths[j.parent], j.xyz, j.rpy)
             paths[j.child] = f"/{j.child}"
+            body_path, rot, pos = anchors[j.parent]
+            anchors[j.child] = (
+                body_path,
+                rot @ _rotation(_floats(j.rpy)),
+                rot @ _floats(j.xyz) + pos,
+            )
         else:
             body = _sub(bodies, "Body", name=j.child)
+            elements[f"/bodyset/{j.child}"] = body
+            anchors[j.child] = (f"/bodyset/{j.child}", np.eye(3), np.zeros(3))
             if inertial is None:
                 _sub(body, "mass", "0")
             else:
@@ -553,6 +644,8 @@ def osim_element(
         _sub(f, "Fx_expression", f"{_num(s.stiffness * s.count)}*delta_x")
         _sub(f, "Fy_expression", "0")
         _sub(f, "Fz_expression", "0")
+    wraps = {w.name: w for w in urdf.meta.wraps}
+    cylinders: dict[tuple[str, str], str] = {}
     for m in urdf.meta.muscles:
         p = (muscles or {}).get(m.name)
         if p is None:
@@ -560,15 +653,36 @@ def osim_element(
         muscle = _sub(forces, "DeGrooteFregly2016Muscle", name=m.name)
         path = _sub(muscle, "GeometryPath", name="path")
         points = _sub(_sub(path, "PathPointSet", name="pathpointset"), "objects")
-        for end, frame in (("origin", m.origin_frame), ("insertion", m.insertion_frame)):
-            point = _sub(points, "PathPoint", name=f"{m.name}_{end}")
-            _sub(point, "socket_parent_frame", paths[frame])
-            _sub(point, "location", "0 0 0")
+        frames = (m.origin_frame, *m.via_frames, m.insertion_frame)
+        names = ["origin", *(f"via{k}" for k in range(1, len(frames) - 1)), "insertion"]
+        for name, frame in zip(names, frames, strict=True):
+            body_path, _, location = anchors[frame]
+            point = _sub(points, "PathPoint", name=f"{m.name}_{name}")
+            _sub(point, "socket_parent_frame", body_path)
+            _sub(point, "location", _vec(location))
+        if m.wraps:
+            path_wraps = _sub(_sub(path, "PathWrapSet", name="pathwrapset"), "objects")
+            for wrap_name in m.wraps:
+                w = wraps[wrap_name]
+                quadrant = _quadrant(urdf, w.frame, m.origin_frame, m.wrap_sense)
+                key = (wrap_name, quadrant)
+                if key not in cylinders:
+                    cylinders[key] = _wrap_cylinder(urdf, anchors, elements, w, quadrant)
+                entry = _sub(path_wraps, "PathWrap", name=f"{m.name}_{cylinders[key]}")
+                _sub(entry, "wrap_object", cylinders[key])
+                _sub(entry, "method", "hybrid")
+                _sub(entry, "range", "-1 -1")
         _sub(muscle, "max_isometric_force", _num(p.max_isometric_force))
         _sub(muscle, "optimal_fiber_length", _num(p.optimal_fiber_length))
         _sub(muscle, "tendon_slack_length", _num(p.tendon_slack_length))
-        _sub(muscle, "pennation_angle_at_optimal", "0")
+        _sub(muscle, "pennation_angle_at_optimal", _num(p.pennation_angle))
         _sub(muscle, "max_contraction_velocity", _num(p.max_contraction_velocity))
+        if p.tendon_stiffness is not None:
+            _sub(
+                muscle,
+                "tendon_strain_at_one_norm_force",
+                _num(tendon_strain_at_one_norm_force(p.tendon_stiffness)),
+            )
     if markers:
         marker_objects = _sub(_sub(model, "MarkerSet", name="markerset"), "objects")
         for mk in markers:

@@ -268,15 +268,31 @@ def force_surface(
 
 def muscle_exports(metadata: Metadata) -> dict[str, MuscleExport]:
     """The parameters ``humanbody.export`` gives each muscle of a URDF's metadata (arm3's biceps
-    brevis: ``biceps_parameters_for`` its humerus; muscles of other sources get a tendon only)."""
+    brevis: ``biceps_parameters_for`` its humerus; the elbow chain's seven muscles:
+    ``muscle.elbow.elbow_parameters``, with their pennation and the compliant tendon's k_T;
+    muscles of other sources get a tendon only)."""
+    from humanbody.muscle.elbow import TENDON_STIFFNESS, elbow_parameters
+
     out = {}
     for m in metadata.muscles:
-        if m.source == "HolzbaurEtAl2005" and "humerus" in metadata.lengths:
+        if "humerus" not in metadata.lengths:
+            continue
+        if m.source == "HolzbaurEtAl2005":
             p = biceps_parameters_for(metadata.lengths["humerus"])
             out[m.name] = MuscleExport(
                 p.max_isometric_force,
                 p.optimal_fiber_length,
                 p.tendon_slack_length,
                 p.max_contraction_velocity,
+            )
+        elif m.source == "Arm26Elbow":
+            p, pennation = elbow_parameters(m.name, metadata.lengths["humerus"])
+            out[m.name] = MuscleExport(
+                p.max_isometric_force,
+                p.optimal_fiber_length,
+                p.tendon_slack_length,
+                p.max_contraction_velocity,
+                pennation,
+                TENDON_STIFFNESS,
             )
     return out

@@ -59,20 +59,36 @@ class ElbowMuscle:
     wrap: tuple[str, float, int] | None
 
 
+#: Maximum contraction velocity of the elbow muscles [l_opt/s] (arm26's, and OpenSim's default).
+MAX_CONTRACTION_VELOCITY = 10.0
+#: De Groote et al. (2016)'s tendon stiffness k_T of the compliant tendon.
+TENDON_STIFFNESS = 35.0
+
+
+def elbow_parameters(name: str, humerus: float) -> tuple[MuscleParameters, float]:
+    """A muscle's parameters of [Arm26Elbow]_ scaled to a humerus ``humerus`` [m] long, and its
+    pennation angle at the optimal fibre length [rad]."""
+    meta, _ = arm26_elbow()
+    s = humerus / float(meta["reference_humerus_m"])
+    fmax, lopt, lts, pen = (float(x) for x in meta["muscles"][name]["parameters"])
+    params = MuscleParameters(
+        fmax, lopt * s, lts * s, MAX_CONTRACTION_VELOCITY, source="Arm26Elbow"
+    )
+    return params, pen
+
+
 def elbow_muscles(chain: Chain) -> tuple[ElbowMuscle, ...]:
     """The seven muscles of an ``elbow`` chain, parameters scaled by humerus length."""
-    meta, _ = arm26_elbow()
-    s = chain.length("humerus") / float(meta["reference_humerus_m"])
     wraps = {w.name: (w.frame, w.radius) for w in chain.wraps}
     by_name = {m.name: m for m in chain.muscles}
     out = []
     for name in ELBOW_MUSCLES:
-        fmax, lopt, lts, pen = (float(x) for x in meta["muscles"][name]["parameters"])
+        params, pen = elbow_parameters(name, chain.length("humerus"))
         m = by_name[name]
         out.append(
             ElbowMuscle(
                 name,
-                MuscleParameters(fmax, lopt * s, lts * s, 10.0, source="Arm26Elbow"),
+                params,
                 pen,
                 (m.origin_frame, *m.via_frames, m.insertion_frame),
                 (*wraps[m.wraps[0]], m.wrap_sense) if m.wraps else None,
@@ -128,7 +144,7 @@ def compliant_fibre(
     mt_length: Array,
     mt_velocity: Array,
     *,
-    tendon_stiffness: float = 35.0,
+    tendon_stiffness: float = TENDON_STIFFNESS,
     iterations: int = 80,
 ) -> tuple[FibreState, Array]:
     """Fibre state with De Groote's compliant tendon, in force equilibrium.
