@@ -591,6 +591,11 @@ def cmd_population(args: argparse.Namespace) -> int:
         f"{run.seconds:.3g} s ({run.written / run.seconds:.4g} subjects/s); wrote "
         f"{_shown(args, str(args.output))}"
     )
+    if run.written:
+        from humanbody.reports.population_report import write_population_report
+
+        report = write_population_report(args.output, run)[-1]
+        print(f"summary and figures: {_shown(args, str(report))}")
     for first, last, reason in run.retried:
         print(f"retried: subjects {first}-{last}: {reason}", file=sys.stderr)
     for first, last, reason in run.failed:
@@ -1162,6 +1167,13 @@ def _parser() -> argparse.ArgumentParser:
     pp.add_argument("--n", type=int, required=True, help="subjects to sample (>= 1)")
     pp.add_argument("--sex", choices=("female", "male", "both"), default="both")
     pp.add_argument("--seed", type=int, default=0, help="sampling seed (default 0)")
+    pp.add_argument(
+        "--analysis",
+        choices=("spine",),
+        default="spine",
+        help="per-subject analysis: the chapter-2 spine torques and disturbing forces, their "
+        "extremes (the only one so far)",
+    )
     pp.add_argument(
         "--distribution",
         type=Path,
