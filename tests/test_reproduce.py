@@ -12,13 +12,15 @@ from tests.cli import run_main
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory, surrogate_fit):
-    """``humanbody reproduce`` in-process, with the session's surrogate fit and a one-entry
-    cross-check registry: every registry check runs once, in tests/crosscheck, and the
-    surrogate is fitted once per session (tests/conftest.py)."""
+    """``humanbody reproduce`` in-process, with the session's surrogate fit, a one-entry
+    cross-check registry and a 300-subject "surrogate at scale" (5 draws of 11/5): every
+    registry check runs once, in tests/crosscheck, the surrogate is fitted once per session
+    (tests/conftest.py), and tests/test_population_report.py checks the surrogate at scale."""
     import functools
 
     import humanbody.verify
     from humanbody.checks import REGISTRY
+    from humanbody.reports import reproduce
     from humanbody.spine import surrogate
 
     real_fit = surrogate.fit_surrogate
@@ -32,6 +34,8 @@ def run(tmp_path_factory, surrogate_fit):
     out = tmp_path_factory.mktemp("reproduce") / "out"
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(surrogate, "fit_surrogate", fit)
+        mp.setattr(reproduce, "SCALE_SUBJECTS", 300)
+        mp.setattr(reproduce, "SCALE_REPEATS", 5)
         mp.setattr(
             humanbody.verify,
             "run_checks",
@@ -58,6 +62,7 @@ def test_report_links_resolve_and_cover_every_analysis(run):
         "Thesis trajectory cases",
         "Head-neck-spine forces",
         "Neural-network validation",
+        "Surrogate at scale",
         "Biceps brevis",
         "meshcat pages",
         "Deviations from the thesis",
@@ -104,11 +109,11 @@ def test_report_states_versions_and_timings(run):
     for dist in ("numpy", "scipy", "scikit-learn"):
         assert f"{dist} {version(dist)}" in report
     sections = report.count("\n## ") - 1  # the deviations table is not timed
-    assert report.count("_Time for this section: ") == sections == 8
+    assert report.count("_Time for this section: ") == sections == 9
 
 
 def test_report_says_where_it_differs_from_the_thesis(run):
-    """Six disagreements, one line each, each linking an existing heading of the doc."""
+    """Seven comparisons, one line each, each linking an existing heading of the doc."""
     from pathlib import Path
 
     _, out = run
@@ -118,7 +123,7 @@ def test_report_says_where_it_differs_from_the_thesis(run):
         for ln in report.splitlines()
         if ln.startswith(("**Differs from the thesis.**", "**Agrees with the thesis.**"))
     ]
-    assert len(lines) == 6
+    assert len(lines) == 7
     doc = Path(__file__).resolve().parents[1] / "docs" / "thesis-comparison.md"
     anchors = {_github_anchor(h[3:]) for h in doc.read_text().splitlines() if h.startswith("## ")}
     for line in lines:

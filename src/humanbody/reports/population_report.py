@@ -111,7 +111,8 @@ def extremes_figure(columns: dict[str, npt.NDArray], against: str) -> Figure:
     n = len(x)
     scatter = n <= SCATTER_MAX_N
     xlabel = "height [m]" if against == "height_m" else "mass [kg]"
-    fig = Figure(figsize=(16, 10), layout="constrained")
+    fig = Figure(figsize=(16, 10))  # fixed margins: a constrained layout doubles the time
+    fig.subplots_adjust(left=0.05, right=0.985, bottom=0.06, top=0.93, wspace=0.38, hspace=0.33)
     axes = fig.subplots(3, 4).ravel()
     for ax, name in zip(axes, EXTREME_COLUMNS, strict=True):
         y = columns[name]
@@ -135,7 +136,7 @@ def extremes_figure(columns: dict[str, npt.NDArray], against: str) -> Figure:
         ax.set_title(f"{name} (r = {np.corrcoef(x, y)[0, 1]:.3f})", fontsize=10)
     if scatter:
         axes[0].legend(fontsize=8, markerscale=3)
-    how = "scatter of every subject, by sex" if scatter else "hexbin counts of every subject"
+    how = "scatter of every subject, by sex" if scatter else "hexbin counts, both sexes"
     fig.suptitle(f"Extremes against {xlabel.split()[0]}: {how} (n = {n:,}, none dropped)")
     return fig
 
@@ -143,7 +144,8 @@ def extremes_figure(columns: dict[str, npt.NDArray], against: str) -> Figure:
 def surrogate_figure(report: ScaleReport) -> Figure:
     """Held-out error distribution per target (network, power law), and the 11/5 protocol's
     5-subject maxima against the thesis's 2.633 %."""
-    fig = Figure(figsize=(14, 4.8), layout="constrained")
+    fig = Figure(figsize=(14, 4.8))  # fixed margins: a constrained layout doubles the time
+    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.11, top=0.93, wspace=0.15)
     ax1, ax2 = fig.subplots(1, 2, width_ratios=(1.6, 1))
     pos = np.arange(len(report.targets))
     series = [("network", report.network_error, -0.2), ("power law", report.baseline_error, 0.2)]

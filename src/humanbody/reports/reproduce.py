@@ -268,6 +268,48 @@ def _surrogate(run: Run) -> Section:
     )
 
 
+#: The "Surrogate at scale" step: subjects drawn (ANSUR II, seed 0) and draws of the thesis's
+#: 11/5 protocol; about 7 s on a quiet 2-core machine (4.6 s of it the spine analysis).
+SCALE_SUBJECTS = 4000
+SCALE_REPEATS = 50
+
+
+def _surrogate_scale(run: Run) -> Section:
+    from humanbody.population import sample_population
+    from humanbody.reports.population_report import surrogate_markdown, write_surrogate_scale
+    from humanbody.spine.population import analyse_chunk
+    from humanbody.spine.surrogate import TARGETS
+    from humanbody.spine.surrogate_scale import THESIS_MAX_ERROR_PERCENT, surrogate_at_scale
+
+    pop = sample_population(SCALE_SUBJECTS, seed=0)
+    columns = analyse_chunk(pop.ids, pop.sex, pop.height, pop.mass)  # in-process, one model pool
+    X = np.column_stack([columns["height_m"], columns["mass_kg"]])
+    Y = np.column_stack([columns[t] for t in TARGETS])
+    report = surrogate_at_scale(X, Y, seed=0, groups=columns["sex"], repeats=SCALE_REPEATS)
+    run.results["surrogate_scale"] = report
+    files = write_surrogate_scale(run.out / "surrogate_scale", report)
+    worst = report.network_error.max()
+    differs = _compare(
+        run,
+        worst <= THESIS_MAX_ERROR_PERCENT,
+        f"the network's maximum test error is {THESIS_MAX_ERROR_PERCENT} % (5 subjects).",
+        f"{worst:.3f} % over {report.n_test:,} held-out subjects (99th percentile "
+        f"{np.percentile(report.network_error, 99):.3f} %); in the thesis's 11/5 protocol the "
+        f"5-subject maximum is at most {THESIS_MAX_ERROR_PERCENT} % in "
+        f"{100 * report.protocol_share_within_thesis():.0f} % of {len(report.protocol_network)} "
+        "draws.",
+        "surrogate-error-at-scale",
+    )
+    return Section(
+        f"{len(pop):,} subjects sampled from {pop.table} (seed 0), the chapter-2 analysis of "
+        "each in-process (`spine.population.analyse_chunk`).\n\n"
+        + surrogate_markdown(report)
+        + f"\n\n{differs}\n\n"
+        + _img(run.out / "surrogate_scale" / "surrogate_scale.png", run.out, "surrogate at scale"),
+        tuple(files),
+    )
+
+
 def _muscle(run: Run) -> Section:
     from humanbody.muscle.biceps import analyse_biceps
     from humanbody.reports.muscle import write_biceps
@@ -460,6 +502,9 @@ STEPS: tuple[Step, ...] = (
     Step("cases", "Thesis trajectory cases (chapters 3.5.5, 3.6.5)", _cases),
     Step("spine", "Head-neck-spine forces (chapter 2)", _spine),
     Step("surrogate", "Neural-network validation (chapter 2.6)", _surrogate),
+    Step(
+        "surrogate_scale", "Surrogate at scale (chapter 2.6, a large population)", _surrogate_scale
+    ),
     Step("muscle", "Biceps brevis, Hill model (chapter 4.5)", _muscle),
     Step("fem", "Finite-element arm (chapter 4.3)", _fem),
     Step("viewer", "meshcat pages", _viewer),

@@ -129,6 +129,23 @@ def surrogate_at_scale(
         ValueError: Shapes disagree, ``test_fraction`` is outside (0, 1), or the held-out or
             training part would be smaller than the thesis's (5 and 11 subjects).
     """
+    from threadpoolctl import threadpool_limits
+
+    # One BLAS thread: the matrices are (n, 8) at most; on a loaded machine a multi-threaded
+    # BLAS spin-waits (a 600-subject report took 62 s with it, 4.6 s without).
+    with threadpool_limits(1):
+        return _at_scale(X, Y, test_fraction, seed, groups, repeats, max_train)
+
+
+def _at_scale(
+    X: npt.ArrayLike,
+    Y: npt.ArrayLike,
+    test_fraction: float,
+    seed: int,
+    groups: npt.ArrayLike | None,
+    repeats: int,
+    max_train: int,
+) -> ScaleReport:
     X = np.asarray(X, dtype=float)
     Y = np.asarray(Y, dtype=float)
     n = len(X)
