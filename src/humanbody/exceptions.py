@@ -190,3 +190,20 @@ class MuscleCapacityExceeded(HumanbodyError, ValueError):
             f"{joint} torque exceeds what the muscles give at full activation at {len(frames)} "
             f"frame(s): {shown}{more}; by up to {excess:.4g} N m"
         )
+
+
+class FastPathMismatch(HumanbodyError, ArithmeticError):
+    """The closed-form fast path disagrees with Pinocchio (the engine that defines the numbers)
+    on a subject it cross-checks."""
+
+    def __init__(self, subject: int, quantity: str, relative: float, tolerance: float) -> None:
+        self.subject, self.quantity, self.relative, self.tolerance = (
+            subject,
+            quantity,
+            relative,
+            tolerance,
+        )
+        super().__init__(
+            f"subject {subject}: {quantity} of the closed-form fast path differs from Pinocchio's "
+            f"RNEA pipeline by {relative:.3g} relative; expected <= {tolerance:g}"
+        )

@@ -6,14 +6,17 @@ import numpy as np
 import numpy.typing as npt
 
 from humanbody.anthropometry import DEFAULT_TABLE
-from humanbody.builders.spine import build_spine
-from humanbody.spine.analysis import DEFAULT_AMPLITUDES_DEG, analyse_cohort, spine_motion
+from humanbody.spine.analysis import DEFAULT_AMPLITUDES_DEG, spine_motion
 from humanbody.spine.cohort import QUANTITIES
-from humanbody.subject import Sex, Subject
+from humanbody.spine.fast import EXTREME_NAMES
 
-#: Output columns besides the subject's: the extremes of each force and torque.
-EXTREME_COLUMNS = tuple(f"{q}_{e}" for q in QUANTITIES for e in ("min", "max"))
+#: Output columns besides the subject's: the extremes of each force and torque (min, max of
+#: F1, F2, F3, tau1, tau2, tau3: the fast path's column order).
+EXTREME_COLUMNS = EXTREME_NAMES
 COLUMNS = ("subject", "sex", "height_m", "mass_kg", *EXTREME_COLUMNS)
+#: The analysis engines of a chunk: the closed form cross-checked against Pinocchio on a sample
+#: of every chunk, or Pinocchio (one URDF chain per subject, RNEA) for every subject.
+ENGINES = ("fast", "pinocchio")
 
 
 def analyse_chunk(
@@ -26,18 +29,78 @@ def analyse_chunk(
     duration: float = 1.0,
     rate: float = 1000.0,
     table: str = DEFAULT_TABLE,
+    engine: str = "fast",
 ) -> dict[str, npt.NDArray]:
     """Torques and disturbing forces of each subject along the built-in motion; their extremes.
 
-    One Pinocchio model pool for the chunk (``analyse_cohort``), one thread: a worker process
-    is the unit of parallelism, and one-thread ``rneaInParallel`` does not spin-wait on a loaded
-    machine. Returns the columns of ``COLUMNS``, one entry per subject.
+    ``engine="fast"`` (the default) computes every subject with the vectorised closed form of
+    ``humanbody.spine.fast`` and then checks a sample of the chunk (``cross_check_sample``:
+    subjects spread over it and the extremes of height and mass) against Pinocchio's pipeline
+    (``build_spine`` and ``analyse_cohort``), raising ``FastPathMismatch`` above
+    ``CROSS_CHECK_RTOL``. ``engine="pinocchio"`` builds a URDF chain per subject and runs
+    ``analyse_cohort`` on all of them (one model pool, one thread: a worker process is the unit
+    of parallelism, and one-thread ``rneaInParallel`` does not spin-wait on a loaded machine).
+
+    Returns the columns of ``COLUMNS``, one entry per subject, and ``cross_checked`` (the subjects
+    checked against Pinocchio) and ``cross_check_max`` (one entry: their largest relative
+    difference; 0 with ``engine="pinocchio"``).
     """
+    motion = spine_motion(amplitudes_deg, duration=duration, rate=rate)
+    ids = np.asarray(ids, dtype=np.int64)
+    sex = np.asarray(sex).astype(str)
+    height = np.asarray(height, dtype=float)
+    mass = np.asarray(mass, dtype=float)
+    if engine == "fast":
+        from humanbody.spine.fast import (
+            FastSpineModel,
+            _rows,
+            cross_check,
+            cross_check_sample,
+            spine_parameters,
+        )
+
+        model = FastSpineModel(motion)
+        params = spine_parameters(sex, height, mass, table=table)
+        extremes = model.extremes(params)
+        pick = cross_check_sample(height, mass)
+        worst = cross_check(
+            ids[pick],
+            sex[pick],
+            height[pick],
+            mass[pick],
+            model.run(_rows(params, pick)),
+            motion,
+            extremes=extremes[pick],
+            table=table,
+        )
+        checked = ids[pick]
+    elif engine == "pinocchio":
+        extremes = _pinocchio_extremes(ids, sex, height, mass, motion, table)
+        checked, worst = ids[:0], 0.0
+    else:
+        raise ValueError(f"engine {engine!r}: expected one of {ENGINES}")
+    out: dict[str, npt.NDArray] = {
+        "subject": ids,
+        "sex": sex,
+        "height_m": height,
+        "mass_kg": mass,
+    }
+    for i, name in enumerate(EXTREME_COLUMNS):
+        out[name] = extremes[:, i].copy()
+    out["cross_checked"] = checked
+    out["cross_check_max"] = np.array([worst])
+    return out
+
+
+def _pinocchio_extremes(ids, sex, height, mass, motion, table) -> npt.NDArray[np.float64]:
+    """(S, 12) extremes (``EXTREME_COLUMNS`` order) from one URDF chain per subject and RNEA."""
     import warnings
 
+    from humanbody.builders.spine import build_spine
+    from humanbody.spine.analysis import analyse_cohort
+    from humanbody.subject import Sex, Subject
     from humanbody.warnings import OutsidePopulationWarning
 
-    motion = spine_motion(amplitudes_deg, duration=duration, rate=rate)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", OutsidePopulationWarning)
         chains = [
@@ -45,16 +108,8 @@ def analyse_chunk(
             for i, s, h, m in zip(ids, sex, height, mass, strict=True)
         ]
     results = analyse_cohort(chains, motion, threads=1)
-    forces = np.stack([r.forces for r in results])  # (n, frames, 3)
-    tau = np.stack([r.tau for r in results])
-    data = np.concatenate([forces, tau], axis=2)  # (n, frames, 6) in QUANTITIES order
-    out: dict[str, npt.NDArray] = {
-        "subject": np.asarray(ids, dtype=np.int64),
-        "sex": np.asarray(sex).astype(str),
-        "height_m": np.asarray(height, dtype=float),
-        "mass_kg": np.asarray(mass, dtype=float),
-    }
-    for i, q in enumerate(QUANTITIES):
-        out[f"{q}_min"] = data[:, :, i].min(axis=1)
-        out[f"{q}_max"] = data[:, :, i].max(axis=1)
+    data = np.stack([np.concatenate([r.forces, r.tau], axis=1) for r in results])  # (n, N, 6)
+    out = np.empty((len(ids), 2 * len(QUANTITIES)))
+    out[:, 0::2] = data.min(axis=1)
+    out[:, 1::2] = data.max(axis=1)
     return out

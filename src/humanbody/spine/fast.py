@@ -1,0 +1,409 @@
+"""The chapter-2 spine analysis of many subjects at once, in closed form (numpy).
+
+A fast path for populations: the per-subject parameters that ``build_spine`` writes into the
+URDF are computed vectorised from the anthropometric table (they are products of the subject's
+mass and powers of its height, with coefficients by sex), and the planar three-link chain's
+inverse dynamics, springs and disturbing forces are the closed forms of
+``humanbody.spine.planar`` specialised to three links and one motion shared by every subject.
+
+Pinocchio stays the engine that defines the numbers: ``cross_check`` runs a sample of subjects
+through ``build_spine`` and ``analyse_cohort`` (RNEA) and raises ``FastPathMismatch`` above
+``CROSS_CHECK_RTOL``; ``humanbody.spine.population.analyse_chunk`` calls it on every chunk.
+
+With a shared motion every torque is linear in a few products of the subject's parameters:
+for absolute angles phi = T q (w, alpha their rates), P = D^T diag(m) D, G_j = sum_i m_i D_ij
+and Q = S^T diag(K) S (``planar``'s notation),
+
+.. math::
+
+    \\tau_{\\phi,j} = \\sum_k P_{jk} [\\cos(\\phi_j - \\phi_k) \\alpha_k
+        + \\sin(\\phi_j - \\phi_k) w_k^2] + I_j \\alpha_j - g \\sin\\phi_j G_j
+        + \\cos\\phi_j \\sum_l Q_{jl} \\sin\\phi_l,
+
+and tau_q = T^T tau_phi. So the torques of all subjects and frames are one matrix product:
+(subjects x 18 coefficients) by (18 coefficients x frames x 3 joints). The forces F at the
+centres of mass follow by back substitution on ``planar``'s upper-triangular force map.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from humanbody.anthropometry import (
+    DEFAULT_TABLE,
+    AnthropometricTable,
+    neck_mass_share,
+    segment_length,
+)
+from humanbody.builders._common import resolve_table
+from humanbody.builders.spine import _SUPERIOR_ORIGINS, NECK_RADIUS_FRACTION
+from humanbody.constants import STANDARD_GRAVITY
+from humanbody.exceptions import FastPathMismatch
+from humanbody.motion import Motion
+from humanbody.spine.analysis import SPINE_JOINTS
+from humanbody.spine.cohort import QUANTITIES
+from humanbody.spine.planar import PlanarChain
+from humanbody.subject import Sex, Subject
+
+Array = npt.NDArray[np.float64]
+#: Largest accepted difference between the fast path and Pinocchio, relative to the largest
+#: magnitude of the quantity along the motion (issue 15).
+CROSS_CHECK_RTOL = 1e-9
+#: Subjects of a chunk checked against Pinocchio: this many spread evenly over the chunk, plus
+#: the shortest, tallest, lightest and heaviest.
+CROSS_CHECK_SPREAD = 4
+#: Columns of ``FastSpineModel.extremes``.
+EXTREME_NAMES = tuple(f"{q}_{e}" for q in QUANTITIES for e in ("min", "max"))
+#: Subjects per block of the closed form (keeps each (subjects, frames) array in cache).
+BLOCK = 64
+
+
+@dataclass(frozen=True)
+class _SexCoefficients:
+    """What ``build_spine`` computes for one sex, per kg of mass and per m of height."""
+
+    lengths: Array  # L1, L2, L3 per m of height
+    trunk_mass: float  # per kg
+    trunk_com: float  # a1 per m of trunk length
+    trunk_rgyr_y: float  # radius of gyration about y per m of trunk length
+    head_neck_mass: float  # per kg
+
+
+def _coefficients(tab: AnthropometricTable, sex: Sex) -> _SexCoefficients:
+    """Per-sex coefficients read from the table as ``build_spine`` reads it.
+
+    Estimated lengths are proportional to height (the tables' scaling rule), so the length of a
+    reference subject at the table's mean stature, divided by that stature, is the coefficient.
+    """
+    ref = Subject(tab.mean_stature[sex], 70.0, sex)
+    lengths = np.array([segment_length(ref, n, tab) / ref.height for n in SPINE_LENGTHS])
+    trunk = tab.row("trunk", sex)
+    from_top = trunk.origin in _SUPERIOR_ORIGINS
+    return _SexCoefficients(
+        lengths=lengths,
+        trunk_mass=trunk.mass_fraction,
+        trunk_com=(1.0 - trunk.com_fraction) if from_top else trunk.com_fraction,
+        trunk_rgyr_y=trunk.rgyr_transverse_fraction,  # the builder's radii are (sag, trans, long)
+        head_neck_mass=tab.row("head", sex).mass_fraction,
+    )
+
+
+SPINE_LENGTHS = ("trunk", "neck", "head")
+
+
+def spine_parameters(
+    sex: npt.ArrayLike,
+    height: npt.ArrayLike,
+    mass: npt.ArrayLike,
+    *,
+    table: str | AnthropometricTable = DEFAULT_TABLE,
+    stiffness: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    g: float = STANDARD_GRAVITY,
+) -> PlanarChain:
+    """The planar parameters of ``build_spine`` for many subjects: a PlanarChain of shape (S, 3).
+
+    Equal to ``PlanarChain.from_spine(build_spine(Subject(h, m, sex)))`` per subject (subjects
+    with estimated lengths only; ``tests/test_spine_fast.py`` checks it to 1e-12).
+
+    Args:
+        sex: (S,) ``"female"``/``"male"``.
+        height: (S,) statures [m].
+        mass: (S,) masses [kg].
+        table: Anthropometric table key or table.
+        stiffness: Stiffness of one limiting spring of the trunk, neck and head [N/m] (a pair
+            per element, as ``build_spine``).
+    """
+    tab = resolve_table(table)
+    sex = np.asarray(sex).astype(str)
+    h = np.asarray(height, dtype=float)
+    m = np.asarray(mass, dtype=float)
+    n = len(h)
+    lengths, masses, coms, inertias = (np.empty((n, 3)) for _ in range(4))
+    for s in np.unique(sex):
+        w = sex == s
+        c = _coefficients(tab, Sex(str(s)))
+        hw, mw = h[w], m[w]
+        L = hw[:, None] * c.lengths
+        lengths[w] = L
+        m1 = c.trunk_mass * mw
+        m_hn = c.head_neck_mass * mw
+        m2, m3 = neck_mass_share() * m_hn, (1.0 - neck_mass_share()) * m_hn
+        masses[w] = np.column_stack([m1, m2, m3])
+        r3 = L[:, 2] / 2
+        coms[w] = np.column_stack([c.trunk_com * L[:, 0], L[:, 1] / 2, r3])
+        r2 = NECK_RADIUS_FRACTION * hw
+        inertias[w] = np.column_stack(
+            [
+                m1 * (c.trunk_rgyr_y * L[:, 0]) ** 2,
+                m2 * (3 * r2**2 + L[:, 1] ** 2) / 12,
+                0.4 * m3 * r3**2,
+            ]
+        )
+    k = 2.0 * np.broadcast_to(np.asarray(stiffness, dtype=float), (n, 3))  # pairs of springs
+    return PlanarChain(masses, coms, lengths, inertias, k.copy(), coms.copy(), g=g)
+
+
+def _pairs() -> tuple[tuple[int, int], ...]:
+    return tuple((j, k) for j in range(3) for k in range(j, 3))
+
+
+def _subject_coefficients(p: PlanarChain) -> Array:
+    """(S, 18): P_jk (j <= k), I_j, G_j, Q_jk (j <= k) of each subject (``planar`` notation)."""
+    D = p.D  # (S, 3, 3)
+    P = np.einsum("sij,si,sik->sjk", D, p.masses, D)
+    G = np.einsum("si,sij->sj", p.masses, D)
+    S = p._distances(p.spring_heights)
+    Q = np.einsum("sij,si,sik->sjk", S, p.stiffness, S)
+    pairs = _pairs()
+    return np.column_stack(
+        [
+            *(P[:, j, k] for j, k in pairs),
+            p.inertias,
+            G,
+            *(Q[:, j, k] for j, k in pairs),
+        ]
+    )
+
+
+def _joint_basis(q: Array, v: Array, a: Array, g: float) -> Array:
+    """(18, 3, N): torques on the joints per unit of P(6), I(3), G(3), Q(6) of a subject."""
+    phi, w, al = (np.cumsum(x, axis=1).T for x in (q, v, a))  # (3, N) each
+    B = np.zeros((18, 3, len(q)))  # absolute-angle coordinates first
+    for c, (j, k) in enumerate(_pairs()):
+        d = phi[j] - phi[k]  # P_jk = P_kj appears in tau_phi_j and tau_phi_k
+        B[c, j] += np.cos(d) * al[k] + np.sin(d) * w[k] ** 2
+        B[12 + c, j] += np.cos(phi[j]) * np.sin(phi[k])
+        if j != k:
+            B[c, k] += np.cos(d) * al[j] - np.sin(d) * w[j] ** 2
+            B[12 + c, k] += np.cos(phi[k]) * np.sin(phi[j])
+    for j in range(3):
+        B[6 + j, j] = al[j]
+        B[9 + j, j] = -g * np.sin(phi[j])
+    # joint torques tau_q = T^T tau_phi: tau_q_r = sum_{j >= r} tau_phi_j
+    return np.flip(np.cumsum(np.flip(B, axis=1), axis=1), axis=1)
+
+
+@dataclass(frozen=True)
+class FastSpine:
+    """Torques and forces of S subjects along one motion of N frames.
+
+    Arrays are stored (S, 3, N) (each quantity's frames contiguous); the properties give the
+    (S, N, 3) layout of ``SpineResult``.
+    """
+
+    tau_rnea_sjn: Array
+    tau_sjn: Array
+    forces_sjn: Array
+
+    @property
+    def tau_rnea(self) -> Array:
+        """(S, N, 3) rigid-body joint torques (what RNEA gives) [N m]."""
+        return np.swapaxes(self.tau_rnea_sjn, 1, 2)
+
+    @property
+    def tau(self) -> Array:
+        """(S, N, 3) torques the disturbing forces supply: tau_rnea - tau_spring [N m]."""
+        return np.swapaxes(self.tau_sjn, 1, 2)
+
+    @property
+    def forces(self) -> Array:
+        """(S, N, 3) disturbing forces at the centres of mass, perpendicular to the links [N]."""
+        return np.swapaxes(self.forces_sjn, 1, 2)
+
+
+def _forces(p: PlanarChain, cos: tuple[Array, Array, Array], tau: Array) -> Array:
+    """(S, 3, N) forces F at the centres of mass from tau (S, 3, N): back substitution on
+    ``PlanarChain.force_map`` (A00 = a1, A01 = a2 + L1 c21, A02 = a3 + L2 c32 + L1 c31,
+    A11 = a2, A12 = a3 + L2 c32, A22 = a3, with c_ij = cos(phi_i - phi_j))."""
+    a1, a2, a3 = (p.coms[:, i, None] for i in range(3))
+    l1, l2 = p.lengths[:, 0, None], p.lengths[:, 1, None]
+    c21, c32, c31 = cos
+    F = np.empty_like(tau)
+    f1, f2, f3 = F[:, 0], F[:, 1], F[:, 2]
+    np.divide(tau[:, 2], a3, out=f3)
+    a12 = l2 * c32
+    a12 += a3
+    np.multiply(a12, f3, out=f2)
+    np.subtract(tau[:, 1], f2, out=f2)
+    f2 /= a2
+    a02 = l1 * c31
+    a02 += a12
+    a02 *= f3
+    a01 = l1 * c21
+    a01 += a2
+    a01 *= f2
+    np.subtract(tau[:, 0], a01, out=f1)
+    f1 -= a02
+    f1 /= a1
+    return F
+
+
+class FastSpineModel:
+    """The closed form of one motion, reused for any number of subjects."""
+
+    def __init__(self, motion: Motion, g: float = STANDARD_GRAVITY) -> None:
+        idx = [motion.joints.index(j) for j in SPINE_JOINTS]
+        q, v, a = motion.q[:, idx], motion.v[:, idx], motion.a[:, idx]
+        self.frames = len(q)
+        self.g = g
+        phi = np.cumsum(q, axis=1).T
+        self._cos = (np.cos(phi[1] - phi[0]), np.cos(phi[2] - phi[1]), np.cos(phi[2] - phi[0]))
+        basis = _joint_basis(q, v, a, g)
+        self._rnea = np.ascontiguousarray(basis[:12].reshape(12, -1))
+        self._spring = np.ascontiguousarray(basis[12:].reshape(6, -1))
+
+    def run(self, p: PlanarChain) -> FastSpine:
+        """Torques and forces of the subjects of ``p`` (a PlanarChain of shape (S, 3))."""
+        coef = _subject_coefficients(p)
+        shape = (len(coef), 3, self.frames)
+        tau_rnea = (coef[:, :12] @ self._rnea).reshape(shape)
+        if np.any(coef[:, 12:]):
+            tau = tau_rnea + (coef[:, 12:] @ self._spring).reshape(shape)  # - tau_spring = dV/dq
+        else:
+            tau = tau_rnea
+        return FastSpine(tau_rnea, tau, _forces(p, self._cos, tau))
+
+    def extremes(self, p: PlanarChain, block: int = BLOCK) -> Array:
+        """(S, 12): min and max over the motion of F1, F2, F3, tau1, tau2, tau3, in that order
+        (min then max of each), computed in blocks of ``block`` subjects."""
+        n = len(p.masses)
+        out = np.empty((n, 12))
+        with _one_blas_thread():
+            for a in range(0, n, block):
+                self._extremes(p, a, min(a + block, n), out)
+        return out
+
+    def _extremes(self, p: PlanarChain, a: int, b: int, out: Array) -> None:
+        r = self.run(_rows(p, slice(a, b)))
+        quantities = (*np.moveaxis(r.forces_sjn, 1, 0), *np.moveaxis(r.tau_sjn, 1, 0))
+        for i, x in enumerate(quantities):
+            out[a:b, 2 * i] = x.min(axis=1)
+            out[a:b, 2 * i + 1] = x.max(axis=1)
+
+
+def _one_blas_thread():
+    """A context with one BLAS thread: the products are small, and a second thread spin-waits on
+    a loaded machine (Dask's workers already start with ``OPENBLAS_NUM_THREADS=1``)."""
+    import contextlib
+
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # pragma: no cover - scikit-learn depends on it
+        return contextlib.nullcontext()
+    return threadpool_limits(1, user_api="blas")
+
+
+def _rows(p: PlanarChain, rows: slice | npt.NDArray[np.int64]) -> PlanarChain:
+    return PlanarChain(
+        p.masses[rows],
+        p.coms[rows],
+        p.lengths[rows],
+        p.inertias[rows],
+        p.stiffness[rows],
+        p.spring_heights[rows],
+        g=p.g,
+    )
+
+
+def cross_check_sample(height: Array, mass: Array, spread: int = CROSS_CHECK_SPREAD) -> Array:
+    """Indices of the subjects a chunk checks: ``spread`` evenly spaced, and the shortest,
+    tallest, lightest and heaviest (sorted, without repeats)."""
+    n = len(height)
+    even = np.linspace(0, n - 1, min(spread, n)).round().astype(np.int64)
+    ends = [np.argmin(height), np.argmax(height), np.argmin(mass), np.argmax(mass)]
+    return np.unique(np.concatenate([even, np.asarray(ends, dtype=np.int64)]))
+
+
+def relative_difference(fast: Array, reference: Array) -> Array:
+    """(3,) per column: max |fast - reference| over frames / max |reference| over frames."""
+    scale = np.max(np.abs(reference), axis=0)
+    diff = np.max(np.abs(fast - reference), axis=0)
+    return np.where(scale > 0, diff / np.where(scale > 0, scale, 1.0), diff)
+
+
+def cross_check(
+    ids: npt.ArrayLike,
+    sex: npt.ArrayLike,
+    height: npt.ArrayLike,
+    mass: npt.ArrayLike,
+    fast: FastSpine,
+    motion: Motion,
+    *,
+    extremes: Array | None = None,
+    table: str | AnthropometricTable = DEFAULT_TABLE,
+    stiffness: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    rtol: float = CROSS_CHECK_RTOL,
+) -> float:
+    """Compare ``fast`` (the fast path's results for these subjects) with Pinocchio.
+
+    Each subject is built with ``build_spine`` and analysed with ``analyse_cohort`` (RNEA in
+    Pinocchio, springs and forces from the chain's own parameters); every frame of the rigid-body
+    torques, the torques and the forces is compared, and, if given, ``extremes`` (S, 12) (the
+    fast path's min and max of F1..F3, tau1..tau3, as ``FastSpineModel.extremes``) against the
+    extremes of Pinocchio's.
+
+    Returns:
+        The largest relative difference found.
+
+    Raises:
+        FastPathMismatch: A quantity differs by more than ``rtol`` relative to its largest
+            magnitude along the motion; names the subject, the quantity and the difference.
+    """
+    import warnings
+
+    from humanbody.builders.spine import build_spine
+    from humanbody.spine.analysis import analyse_cohort
+    from humanbody.warnings import OutsidePopulationWarning
+
+    ids = np.asarray(ids)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", OutsidePopulationWarning)
+        chains = [
+            build_spine(
+                Subject(float(h), float(m), Sex(str(s)), name=f"s{i}"),
+                table=table,
+                stiffness=stiffness,
+            )
+            for i, s, h, m in zip(ids, np.asarray(sex), height, mass, strict=True)
+        ]
+    results = analyse_cohort(chains, motion, threads=1)
+    worst = 0.0
+    for k, res in enumerate(results):
+        for name, got, ref in (
+            ("tau_rnea", fast.tau_rnea[k], res.tau_rnea),
+            ("tau", fast.tau[k], res.tau),
+            ("F", fast.forces[k], res.forces),
+        ):
+            rel = relative_difference(got, ref)
+            worst = max(worst, float(np.max(rel)))
+            bad = np.flatnonzero(~(rel <= rtol))  # NaN counts as a difference
+            if bad.size:
+                i = int(bad[0])
+                raise FastPathMismatch(int(ids[k]), f"{name}{i + 1}", float(rel[i]), rtol)
+        if extremes is None:
+            continue
+        data = np.concatenate([res.forces, res.tau], axis=1)  # (N, 6): F1..F3, tau1..tau3
+        scale = np.max(np.abs(data), axis=0)
+        for i, name in enumerate(EXTREME_NAMES):
+            ref = data[:, i // 2].min() if i % 2 == 0 else data[:, i // 2].max()
+            d = abs(float(extremes[k, i]) - float(ref))
+            s = float(scale[i // 2])
+            rel = d / s if s > 0 else d
+            worst = max(worst, rel)
+            if not rel <= rtol:
+                raise FastPathMismatch(int(ids[k]), name, rel, rtol)
+    return worst
+
+
+__all__ = [
+    "CROSS_CHECK_RTOL",
+    "FastSpine",
+    "FastSpineModel",
+    "cross_check",
+    "cross_check_sample",
+    "spine_parameters",
+]
+
