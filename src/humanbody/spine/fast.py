@@ -406,4 +406,3 @@ __all__ = [
     "cross_check_sample",
     "spine_parameters",
 ]
-
