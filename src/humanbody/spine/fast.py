@@ -22,7 +22,18 @@ and Q = S^T diag(K) S (``planar``'s notation),
 
 and tau_q = T^T tau_phi. So the torques of all subjects and frames are one matrix product:
 (subjects x 18 coefficients) by (18 coefficients x frames x 3 joints). The forces F at the
-centres of mass follow by back substitution on ``planar``'s upper-triangular force map.
+centres of mass solve ``planar``'s upper-triangular force map A F = tau; by back substitution,
+with a_i the centres of mass, L_i the lengths and c_ij = cos(phi_i - phi_j),
+
+.. math::
+
+    F_3 = \\frac{\\tau_3}{a_3}, \\quad
+    F_2 = \\frac{\\tau_2 - \\tau_3 - L_2 c_{32} F_3}{a_2}, \\quad
+    F_1 = \\frac{\\tau_1 - \\tau_2 - L_1 (c_{21} F_2 + c_{31} F_3)}{a_1},
+
+which, expanded, are again sums of (a subject's coefficient times a product of its a_i and L_i)
+times (a function of time): the forces are matrix products too, and no array of subjects x
+frames is touched more than once per output.
 """
 
 from __future__ import annotations
@@ -214,33 +225,6 @@ class FastSpine:
         return np.swapaxes(self.forces_sjn, 1, 2)
 
 
-def _forces(p: PlanarChain, cos: tuple[Array, Array, Array], tau: Array) -> Array:
-    """(S, 3, N) forces F at the centres of mass from tau (S, 3, N): back substitution on
-    ``PlanarChain.force_map`` (A00 = a1, A01 = a2 + L1 c21, A02 = a3 + L2 c32 + L1 c31,
-    A11 = a2, A12 = a3 + L2 c32, A22 = a3, with c_ij = cos(phi_i - phi_j))."""
-    a1, a2, a3 = (p.coms[:, i, None] for i in range(3))
-    l1, l2 = p.lengths[:, 0, None], p.lengths[:, 1, None]
-    c21, c32, c31 = cos
-    F = np.empty_like(tau)
-    f1, f2, f3 = F[:, 0], F[:, 1], F[:, 2]
-    np.divide(tau[:, 2], a3, out=f3)
-    a12 = l2 * c32
-    a12 += a3
-    np.multiply(a12, f3, out=f2)
-    np.subtract(tau[:, 1], f2, out=f2)
-    f2 /= a2
-    a02 = l1 * c31
-    a02 += a12
-    a02 *= f3
-    a01 = l1 * c21
-    a01 += a2
-    a01 *= f2
-    np.subtract(tau[:, 0], a01, out=f1)
-    f1 -= a02
-    f1 /= a1
-    return F
-
-
 class FastSpineModel:
     """The closed form of one motion, reused for any number of subjects."""
 
@@ -250,21 +234,40 @@ class FastSpineModel:
         self.frames = len(q)
         self.g = g
         phi = np.cumsum(q, axis=1).T
-        self._cos = (np.cos(phi[1] - phi[0]), np.cos(phi[2] - phi[1]), np.cos(phi[2] - phi[0]))
-        basis = _joint_basis(q, v, a, g)
-        self._rnea = np.ascontiguousarray(basis[:12].reshape(12, -1))
-        self._spring = np.ascontiguousarray(basis[12:].reshape(6, -1))
+        c21, c32, c31 = np.cos(phi[1] - phi[0]), np.cos(phi[2] - phi[1]), np.cos(phi[2] - phi[0])
+        B = _joint_basis(q, v, a, g)  # (18, 3, N)
+        d12, d23 = B[:, 0] - B[:, 1], B[:, 1] - B[:, 2]
+        b3 = B[:, 2]
+        # Each output is coefficients (scaled per subject, see _scaled) @ one of these bases.
+        self._tau = np.ascontiguousarray(B.reshape(18, -1))
+        self._f3 = np.ascontiguousarray(b3)
+        self._f2 = np.ascontiguousarray(np.stack([d23, c32 * b3]))  # (2, 18, N)
+        self._f1 = np.ascontiguousarray(np.stack([d12, c21 * d23, c21 * c32 * b3, c31 * b3]))
 
     def run(self, p: PlanarChain) -> FastSpine:
         """Torques and forces of the subjects of ``p`` (a PlanarChain of shape (S, 3))."""
         coef = _subject_coefficients(p)
-        shape = (len(coef), 3, self.frames)
-        tau_rnea = (coef[:, :12] @ self._rnea).reshape(shape)
-        if np.any(coef[:, 12:]):
-            tau = tau_rnea + (coef[:, 12:] @ self._spring).reshape(shape)  # - tau_spring = dV/dq
-        else:
-            tau = tau_rnea
-        return FastSpine(tau_rnea, tau, _forces(p, self._cos, tau))
+        n, N = len(coef), self.frames
+        k = 18 if np.any(coef[:, 12:]) else 12  # without springs their 6 coefficients are 0
+        coef = coef[:, :k]
+        tau_rnea = (coef[:, :12] @ self._tau[:12]).reshape(n, 3, N)
+        tau = (coef @ self._tau[:k]).reshape(n, 3, N) if k > 12 else tau_rnea
+        a1, a2, a3 = (p.coms[:, i, None] for i in range(3))
+        l1, l2 = p.lengths[:, 0, None], p.lengths[:, 1, None]
+        forces = np.empty((n, 3, N))
+        np.matmul(coef / a3, self._f3[:k], out=forces[:, 2])
+        x2 = np.hstack([coef / a2, coef * (-l2 / (a2 * a3))])
+        np.matmul(x2, self._f2[:, :k].reshape(2 * k, N), out=forces[:, 1])
+        x1 = np.hstack(
+            [
+                coef / a1,
+                coef * (-l1 / (a1 * a2)),
+                coef * (l1 * l2 / (a1 * a2 * a3)),
+                coef * (-l1 / (a1 * a3)),
+            ]
+        )
+        np.matmul(x1, self._f1[:, :k].reshape(4 * k, N), out=forces[:, 0])
+        return FastSpine(tau_rnea, tau, forces)
 
     def extremes(self, p: PlanarChain, block: int = BLOCK) -> Array:
         """(S, 12): min and max over the motion of F1, F2, F3, tau1, tau2, tau3, in that order
@@ -273,15 +276,11 @@ class FastSpineModel:
         out = np.empty((n, 12))
         with _one_blas_thread():
             for a in range(0, n, block):
-                self._extremes(p, a, min(a + block, n), out)
+                b = min(a + block, n)
+                r = self.run(_rows(p, slice(a, b)))
+                out[a:b, 0::2] = np.concatenate([r.forces_sjn, r.tau_sjn], axis=1).min(axis=2)
+                out[a:b, 1::2] = np.concatenate([r.forces_sjn, r.tau_sjn], axis=1).max(axis=2)
         return out
-
-    def _extremes(self, p: PlanarChain, a: int, b: int, out: Array) -> None:
-        r = self.run(_rows(p, slice(a, b)))
-        quantities = (*np.moveaxis(r.forces_sjn, 1, 0), *np.moveaxis(r.tau_sjn, 1, 0))
-        for i, x in enumerate(quantities):
-            out[a:b, 2 * i] = x.min(axis=1)
-            out[a:b, 2 * i + 1] = x.max(axis=1)
 
 
 def _one_blas_thread():
