@@ -244,17 +244,27 @@ class FastSpineModel:
         self._f2 = np.ascontiguousarray(np.stack([d23, c32 * b3]))  # (2, 18, N)
         self._f1 = np.ascontiguousarray(np.stack([d12, c21 * d23, c21 * c32 * b3, c31 * b3]))
 
-    def run(self, p: PlanarChain) -> FastSpine:
-        """Torques and forces of the subjects of ``p`` (a PlanarChain of shape (S, 3))."""
+    def run(self, p: PlanarChain, out: Array | None = None) -> FastSpine:
+        """Torques and forces of the subjects of ``p`` (a PlanarChain of shape (S, 3)).
+
+        ``out``, if given, is an (at least S, 9, N) buffer the results are written into (rows:
+        F1..F3, tau1..tau3, tau_rnea1..3), so that repeated calls allocate no large array
+        (Dask's workers set ``MALLOC_TRIM_THRESHOLD_``, which makes every fresh large array cost
+        page faults).
+        """
         coef = _subject_coefficients(p)
         n, N = len(coef), self.frames
+        buf = np.empty((n, 9, N)) if out is None else out[:n]
+        forces, tau, tau_rnea = buf[:, 0:3], buf[:, 3:6], buf[:, 6:9]
         k = 18 if np.any(coef[:, 12:]) else 12  # without springs their 6 coefficients are 0
         coef = coef[:, :k]
-        tau_rnea = (coef[:, :12] @ self._tau[:12]).reshape(n, 3, N)
-        tau = (coef @ self._tau[:k]).reshape(n, 3, N) if k > 12 else tau_rnea
+        np.matmul(coef, self._tau[:k], out=tau.reshape(n, 3 * N))
+        if k > 12:
+            np.matmul(coef[:, :12], self._tau[:12], out=tau_rnea.reshape(n, 3 * N))
+        else:
+            tau_rnea = tau  # no springs: the same numbers
         a1, a2, a3 = (p.coms[:, i, None] for i in range(3))
         l1, l2 = p.lengths[:, 0, None], p.lengths[:, 1, None]
-        forces = np.empty((n, 3, N))
         np.matmul(coef / a3, self._f3[:k], out=forces[:, 2])
         x2 = np.hstack([coef / a2, coef * (-l2 / (a2 * a3))])
         np.matmul(x2, self._f2[:, :k].reshape(2 * k, N), out=forces[:, 1])
@@ -271,15 +281,16 @@ class FastSpineModel:
 
     def extremes(self, p: PlanarChain, block: int = BLOCK) -> Array:
         """(S, 12): min and max over the motion of F1, F2, F3, tau1, tau2, tau3, in that order
-        (min then max of each), computed in blocks of ``block`` subjects."""
+        (min then max of each), computed in blocks of ``block`` subjects into one buffer."""
         n = len(p.masses)
         out = np.empty((n, 12))
+        buf = np.empty((min(block, n), 9, self.frames))
         with _one_blas_thread():
             for a in range(0, n, block):
                 b = min(a + block, n)
-                r = self.run(_rows(p, slice(a, b)))
-                out[a:b, 0::2] = np.concatenate([r.forces_sjn, r.tau_sjn], axis=1).min(axis=2)
-                out[a:b, 1::2] = np.concatenate([r.forces_sjn, r.tau_sjn], axis=1).max(axis=2)
+                self.run(_rows(p, slice(a, b)), out=buf)
+                np.min(buf[: b - a, :6], axis=2, out=out[a:b, 0::2])
+                np.max(buf[: b - a, :6], axis=2, out=out[a:b, 1::2])
         return out
 
 
