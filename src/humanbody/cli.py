@@ -552,7 +552,7 @@ def cmd_population(args: argparse.Namespace) -> int:
     import shutil
 
     from humanbody.files import check_output_dir
-    from humanbody.population import load_population, read_population_table, sample_population
+    from humanbody.population import load_population, population_plan, read_population_table
     from humanbody.reports.population import BYTES_PER_SUBJECT, run_population
 
     if args.n < 1:
@@ -577,7 +577,8 @@ def cmd_population(args: argparse.Namespace) -> int:
         if args.distribution is not None
         else load_population()
     )
-    population = sample_population(args.n, sex=args.sex, seed=args.seed, table=table)
+    # drawn chunk by chunk on the workers: the driver never holds the population
+    population = population_plan(args.n, sex=args.sex, seed=args.seed, table=table)
     run = run_population(
         population,
         args.output,
@@ -1176,7 +1177,12 @@ def _parser() -> argparse.ArgumentParser:
         help="a local Dask cluster (default) or a running scheduler's address",
     )
     pp.add_argument("--workers", type=int, default=2, help="local worker processes (default 2)")
-    pp.add_argument("--chunk", type=int, default=2000, help="subjects per task (default 2000)")
+    pp.add_argument(
+        "--chunk",
+        type=int,
+        default=defaults.POPULATION_CHUNK,
+        help=f"subjects per task (default {defaults.POPULATION_CHUNK})",
+    )
     pp.add_argument("--overwrite", action="store_true")
     pp.add_argument("-o", "--output", type=Path, required=True, metavar="OUT.parquet")
     pp.set_defaults(func=cmd_population)

@@ -23,3 +23,7 @@ HAND_LOAD_N = 150.0
 BONE_YOUNGS_MODULUS_PA, BONE_POISSON, BONE_DENSITY_KG_M3 = 16.7e9, 0.3, 1640.0
 MUSCLE_YOUNGS_MODULUS_PA, MUSCLE_POISSON = 2.0e9, 0.43
 MUSCLE_AREA_M2 = 100e-6
+
+#: Subjects per Dask task of ``population`` (about 0.3 s of the fast path's work a task on this
+#: machine's cores: the driver's per-task costs, a Parquet part and a scheduler query, stay small).
+POPULATION_CHUNK = 10000

@@ -194,16 +194,73 @@ def _draw(
     return out[:n, 0].copy(), out[:n, 1].copy()
 
 
-def sample_population(
+#: Subjects drawn from one random stream: subject i belongs to block i // SAMPLE_BLOCK, whose
+#: stream is ``SeedSequence(seed, spawn_key=(block,))``. Any range of subjects can then be drawn
+#: alone (a Dask worker draws its own chunk) and gives the same subjects as the whole.
+SAMPLE_BLOCK = 1000
+
+
+@dataclass(frozen=True)
+class PopulationPlan:
+    """A population to draw: ``n`` subjects of ``table`` from ``seed``, block by block.
+
+    ``draw(start, stop)`` gives subjects start..stop-1, equal to those of
+    ``sample_population(n, ...)`` (same blocks, same streams), without drawing the others.
+    """
+
+    n: int
+    sex: str
+    seed: int
+    table: PopulationTable
+
+    def __len__(self) -> int:
+        return self.n
+
+    def draw(self, start: int = 0, stop: int | None = None) -> Population:
+        """Subjects ``start`` .. ``stop - 1`` (default: all)."""
+        stop = self.n if stop is None else min(stop, self.n)
+        first, last = start // SAMPLE_BLOCK, (stop - 1) // SAMPLE_BLOCK
+        parts = [self._block(k) for k in range(first, last + 1)]
+        labels = np.concatenate([p[0] for p in parts])
+        height = np.concatenate([p[1] for p in parts])
+        mass = np.concatenate([p[2] for p in parts])
+        cut = slice(start - first * SAMPLE_BLOCK, stop - first * SAMPLE_BLOCK)
+        return Population(
+            np.arange(start, stop),
+            labels[cut].astype(str),
+            height[cut].copy(),
+            mass[cut].copy(),
+            self.seed,
+            self.table.key,
+        )
+
+    def _block(self, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Sexes, statures and masses of block ``k`` (its own stream)."""
+        n = min(SAMPLE_BLOCK, self.n - k * SAMPLE_BLOCK)
+        rng = np.random.default_rng(np.random.SeedSequence(self.seed, spawn_key=(k,)))
+        tab = self.table
+        if self.sex == "both":
+            sexes = [s for s in (Sex.FEMALE, Sex.MALE) if s in tab.rows]
+            shares = np.array([tab.rows[s].share for s in sexes])
+            pick = rng.choice(len(sexes), size=n, p=shares / shares.sum())
+            labels = np.array([str(s) for s in sexes])[pick]
+        else:
+            labels = np.full(n, self.sex)
+        height, mass = np.empty(n), np.empty(n)
+        for s in np.unique(labels):
+            where = labels == s
+            height[where], mass[where] = _draw(rng, tab.rows[Sex(s)], int(where.sum()))
+        return labels, height, mass
+
+
+def population_plan(
     n: int,
     *,
     sex: str = "both",
     seed: int = 0,
     table: str | PopulationTable = DEFAULT_POPULATION,
-) -> Population:
-    """``n`` subjects' statures and masses, reproducible from ``seed``.
-
-    With ``sex="both"`` each subject's sex is drawn with the table's shares.
+) -> PopulationPlan:
+    """What ``sample_population`` would draw, checked, without drawing it.
 
     Raises:
         PopulationTableError: ``n`` < 1, ``sex`` unknown, or the table lacks the sex asked for.
@@ -213,32 +270,44 @@ def sample_population(
     if sex not in SEXES:
         raise PopulationTableError("population", "sex", f"{sex!r}: expected one of {SEXES}")
     tab = load_population(table) if isinstance(table, str) else table
-    rng = np.random.default_rng(seed)
     if sex == "both":
         sexes = [s for s in (Sex.FEMALE, Sex.MALE) if s in tab.rows]
-        shares = np.array([tab.rows[s].share for s in sexes])
-        if shares.sum() <= 0:
+        if sum(tab.rows[s].share for s in sexes) <= 0:
             raise PopulationTableError(tab.key, "share", "all shares are 0")
-        pick = rng.choice(len(sexes), size=n, p=shares / shares.sum())
-        labels = np.array([str(s) for s in sexes])[pick]
-    else:
-        if Sex(sex) not in tab.rows:
-            raise PopulationTableError(tab.key, "sex", f"the table has no {sex} row")
-        labels = np.full(n, sex)
-    height, mass = np.empty(n), np.empty(n)
-    for s in np.unique(labels):
-        where = labels == s
-        height[where], mass[where] = _draw(rng, tab.rows[Sex(s)], int(where.sum()))
-    return Population(np.arange(n), labels.astype(str), height, mass, seed, tab.key)
+    elif Sex(sex) not in tab.rows:
+        raise PopulationTableError(tab.key, "sex", f"the table has no {sex} row")
+    return PopulationPlan(n, sex, seed, tab)
+
+
+def sample_population(
+    n: int,
+    *,
+    sex: str = "both",
+    seed: int = 0,
+    table: str | PopulationTable = DEFAULT_POPULATION,
+) -> Population:
+    """``n`` subjects' statures and masses, reproducible from ``seed``.
+
+    With ``sex="both"`` each subject's sex is drawn with the table's shares. Subjects are drawn
+    in blocks of ``SAMPLE_BLOCK``, each from its own stream of ``seed``
+    (``PopulationPlan.draw`` draws any range alone, with the same result).
+
+    Raises:
+        PopulationTableError: ``n`` < 1, ``sex`` unknown, or the table lacks the sex asked for.
+    """
+    return population_plan(n, sex=sex, seed=seed, table=table).draw()
 
 
 __all__ = [
     "DEFAULT_POPULATION",
+    "SAMPLE_BLOCK",
     "Population",
+    "PopulationPlan",
     "PopulationTable",
     "SexDistribution",
     "load_population",
     "parse_population_table",
+    "population_plan",
     "read_population_table",
     "sample_population",
 ]

@@ -11,13 +11,15 @@ from pathlib import Path
 
 import numpy as np
 
+from humanbody.constants import POPULATION_CHUNK
 from humanbody.exceptions import SchedulerUnreachable
 from humanbody.files import output_dir, write_parquet, write_text
-from humanbody.population import Population
+from humanbody.population import Population, PopulationPlan
+from humanbody.spine.fast import CROSS_CHECK_RTOL
 from humanbody.spine.population import COLUMNS, EXTREME_COLUMNS, analyse_chunk
 
 #: Subjects per Dask task.
-DEFAULT_CHUNK = 2000
+DEFAULT_CHUNK = POPULATION_CHUNK
 #: How many times Dask re-runs a failed chunk before it is reported as failed.
 RETRIES = 2
 #: Seconds to wait for a ``--scheduler`` to answer.
@@ -103,24 +105,53 @@ def connect(scheduler: str, workers: int):
         raise SchedulerUnreachable(scheduler, CONNECT_TIMEOUT_S, reason) from None
 
 
+def _column_summary(out: dict, name: str, x: np.ndarray, height, mass) -> None:
+    out["percentiles"][name] = {
+        f"p{p}": float(v) for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES), strict=True)
+    }
+    for key, y in (("correlation_height", height), ("correlation_mass", mass)):
+        ok = np.std(x) > 0 and np.std(y) > 0
+        out[key][name] = float(np.corrcoef(x, y)[0, 1]) if ok else float("nan")
+
+
 def summarise(columns: dict[str, np.ndarray]) -> dict:
     """Percentiles of every extreme, and its correlation with height and mass."""
     out: dict = {"percentiles": {}, "correlation_height": {}, "correlation_mass": {}}
     for name in EXTREME_COLUMNS:
-        x = columns[name]
-        out["percentiles"][name] = {
-            f"p{p}": float(v)
-            for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES), strict=True)
-        }
-        for key, other in (("correlation_height", "height_m"), ("correlation_mass", "mass_kg")):
-            y = columns[other]
-            ok = np.std(x) > 0 and np.std(y) > 0
-            out[key][name] = float(np.corrcoef(x, y)[0, 1]) if ok else float("nan")
+        _column_summary(out, name, columns[name], columns["height_m"], columns["mass_kg"])
     return out
 
 
+def summarise_dataset(parts: list[Path]) -> dict:
+    """``summarise`` of the Parquet files ``parts``, read back one column at a time.
+
+    The driver holds at most three columns of the whole population (height, mass and one
+    extreme: 24 MB at 1,000,000 subjects), never the per-chunk results; ``parts`` are read in
+    the order given (sorted paths make the sums, and so the correlations, independent of the
+    order the chunks finished in).
+    """
+    import pyarrow.dataset as ds
+
+    data = ds.dataset([str(p) for p in parts], format="parquet")
+
+    def column(name: str) -> np.ndarray:
+        return data.to_table(columns=[name]).column(name).to_numpy()
+
+    height, mass = column("height_m"), column("mass_kg")
+    out: dict = {"percentiles": {}, "correlation_height": {}, "correlation_mass": {}}
+    for name in EXTREME_COLUMNS:
+        _column_summary(out, name, column(name), height, mass)
+    return out
+
+
+def _draw_and_run(task: Callable[..., dict], plan: PopulationPlan, a: int, b: int) -> dict:
+    """A Dask task: draw subjects a..b-1 of ``plan`` on the worker, then run ``task`` on them."""
+    p = plan.draw(a, b)
+    return task(p.ids, p.sex, p.height, p.mass)
+
+
 def run_population(
-    population: Population,
+    population: Population | PopulationPlan,
     out: str | Path,
     *,
     scheduler: str = "local",
@@ -131,10 +162,16 @@ def run_population(
 ) -> PopulationRun:
     """Analyse ``population`` in chunks on Dask; write ``out`` (a folder: a Parquet dataset).
 
+    A ``PopulationPlan`` is drawn chunk by chunk on the workers (the driver never holds the
+    population; the dataset is the same as for ``plan.draw()``); a ``Population`` is sent to
+    them in slices.
+
     ``out`` holds ``sex=female/part-K.parquet`` and ``sex=male/part-K.parquet`` (hive
     partitioning; ``pyarrow.dataset.dataset(out, partitioning="hive")`` reads it), one part per
     chunk and sex, written as chunks complete (memory stays one chunk per worker), and
-    ``_summary.json`` (the leading underscore keeps dataset readers off it). Dask re-runs a
+    ``_summary.json`` (the leading underscore keeps dataset readers off it; its percentiles and
+    correlations are computed from the written files, read back a column at a time, so the
+    driver's memory does not grow with the population). Dask re-runs a
     chunk that raises ``RETRIES`` times; if it still fails, its subjects are listed in the
     summary, never silently dropped.
 
@@ -151,39 +188,47 @@ def run_population(
     try:
         n_workers = len(client.scheduler_info()["workers"])
         start = time.perf_counter()
-        bounds = [(a, min(a + chunk, len(population))) for a in range(0, len(population), chunk)]
+        n = len(population)
+        planned = isinstance(population, PopulationPlan)
+        bounds = [(a, min(a + chunk, n)) for a in range(0, n, chunk)]
+
+        def subject(i: int) -> int:
+            return i if planned else int(population.ids[i])  # type: ignore[union-attr]
+
         futures = {}
         for k, (a, b) in enumerate(bounds):
+            if planned:
+                args: tuple = (_draw_and_run, task, population, a, b)
+            else:
+                args = (
+                    task,
+                    population.ids[a:b],  # type: ignore[union-attr]
+                    population.sex[a:b],  # type: ignore[union-attr]
+                    population.height[a:b],  # type: ignore[union-attr]
+                    population.mass[a:b],  # type: ignore[union-attr]
+                )
             f = client.submit(
-                task,
-                population.ids[a:b],
-                population.sex[a:b],
-                population.height[a:b],
-                population.mass[a:b],
-                retries=RETRIES,
-                pure=False,
-                key=f"humanbody-population-{k}-{a}",
+                *args, retries=RETRIES, pure=False, key=f"humanbody-population-{k}-{a}"
             )
             futures[f] = (k, a, b)
         failed: list[tuple[int, int, str]] = []
         retried: list[tuple[int, int, str]] = []
         files: list[Path] = []
-        kept: dict[str, list[np.ndarray]] = {
-            c: [] for c in ("height_m", "mass_kg", *EXTREME_COLUMNS)
-        }
-        written = 0
+        parts: list[Path] = []
+        written = checked = 0
+        worst = 0.0
         with output_dir(out, overwrite=overwrite, command="population") as tmp:
             for f in as_completed(futures):
                 k, a, b = futures[f]
                 if f.status != "finished":
                     err = f.exception()
                     reason = f"{type(err).__name__}: {str(err).splitlines()[0] if str(err) else ''}"
-                    failed.append((int(population.ids[a]), int(population.ids[b - 1]), reason))
+                    failed.append((subject(a), subject(b - 1), reason))
                     continue
                 columns = f.result()
                 why = _rerun_reason(client, f.key)
                 if why is not None:
-                    retried.append((int(population.ids[a]), int(population.ids[b - 1]), why))
+                    retried.append((subject(a), subject(b - 1), why))
                 f.release()
                 for sex in np.unique(columns["sex"]):
                     where = columns["sex"] == sex
@@ -192,11 +237,13 @@ def run_population(
                     names = [c for c in COLUMNS if c != "sex"]
                     write_parquet(part, names, [[columns[c][where] for c in names]])
                     files.append(Path(out) / part.relative_to(tmp))
-                for c in kept:
-                    kept[c].append(np.asarray(columns[c], dtype=float))
+                    parts.append(part)
                 written += len(columns["subject"])
+                checked += len(columns.get("cross_checked", ()))
+                worst = max(worst, float(np.max(columns.get("cross_check_max", [0.0]))))
+                del columns
             seconds = time.perf_counter() - start
-            summary = summarise({c: np.concatenate(v) for c, v in kept.items()}) if written else {}
+            summary = summarise_dataset(sorted(parts)) if written else {}
             summary.update(
                 {
                     "subjects_asked": len(population),
@@ -209,10 +256,15 @@ def run_population(
                         for a, b, r in sorted(retried)
                     ],
                     "seed": population.seed,
-                    "table": population.table,
+                    "table": population.table.key if planned else population.table,  # type: ignore[union-attr]
                     "workers": n_workers,
                     "seconds": seconds,
                     "subjects_per_second": written / seconds if seconds > 0 else math.nan,
+                    "cross_check": {
+                        "subjects": checked,
+                        "max_relative_difference": worst,
+                        "tolerance": CROSS_CHECK_RTOL,
+                    },
                 }
             )
             write_text(tmp / "_summary.json", json.dumps(summary, indent=1, sort_keys=True) + "\n")
@@ -222,7 +274,7 @@ def run_population(
         if cluster is not None:
             cluster.close()
     return PopulationRun(
-        len(population),
+        n,
         written,
         tuple(failed),
         seconds,
