@@ -274,3 +274,65 @@ def test_worker_killed_mid_chunk_is_rescheduled_and_reported(tmp_path):
     for name in EXTREME_COLUMNS:
         got = np.asarray(table.column(name).to_pylist())[rows]
         np.testing.assert_allclose(got, direct[name], rtol=1e-12)
+
+
+def test_plan_draws_any_range_as_the_whole():
+    """A worker drawing subjects a..b-1 alone gets the subjects of the whole population."""
+    from humanbody.population import SAMPLE_BLOCK, population_plan
+
+    plan = population_plan(3 * SAMPLE_BLOCK + 17, seed=11)
+    whole = sample_population(3 * SAMPLE_BLOCK + 17, seed=11)
+    for a, b in ((0, 1), (SAMPLE_BLOCK - 3, SAMPLE_BLOCK + 5), (1234, 2999), (3000, 3017)):
+        part = plan.draw(a, b)
+        np.testing.assert_array_equal(part.ids, np.arange(a, b))
+        np.testing.assert_array_equal(part.height, whole.height[a:b])
+        np.testing.assert_array_equal(part.mass, whole.mass[a:b])
+        np.testing.assert_array_equal(part.sex, whole.sex[a:b])
+
+
+def _dataset(out):
+    raw = pq.read_table(out, partitioning="hive")
+    order = np.argsort(raw["subject"].to_numpy())
+    return {name: np.asarray(raw[name].to_pylist())[order] for name in raw.column_names}
+
+
+def test_same_seed_same_dataset_whatever_the_workers(cluster, tmp_path):
+    """A plan drawn on 2 workers, on 1 worker, and the same subjects sent from the driver (a
+    ``Population``): the same rows, bit for bit, and the same summary statistics; the summary
+    records the chunks' cross-checks against Pinocchio."""
+    from humanbody.population import population_plan
+    from humanbody.reports.population import run_population
+
+    plan = population_plan(1500, seed=5)
+    runs = {}
+    runs["2 workers"] = run_population(
+        plan, tmp_path / "a", scheduler=cluster.scheduler_address, chunk=400
+    )
+    with distributed.LocalCluster(
+        n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None
+    ) as one:
+        runs["1 worker"] = run_population(
+            plan, tmp_path / "b", scheduler=one.scheduler_address, chunk=400
+        )
+    runs["driver"] = run_population(
+        sample_population(1500, seed=5),
+        tmp_path / "c",
+        scheduler=cluster.scheduler_address,
+        chunk=400,
+    )
+    assert runs["2 workers"].workers == 2 and runs["1 worker"].workers == 1
+    ref = _dataset(tmp_path / "a")
+    assert ref["subject"].tolist() == list(range(1500))
+    for folder in ("b", "c"):
+        got = _dataset(tmp_path / folder)
+        for name, col in ref.items():
+            np.testing.assert_array_equal(got[name], col, err_msg=f"{folder} {name}")
+    summaries = [json.loads((tmp_path / f / "_summary.json").read_text()) for f in "abc"]
+    for key in ("percentiles", "correlation_height", "correlation_mass", "seed", "table"):
+        assert summaries[0][key] == summaries[1][key] == summaries[2][key]
+    assert summaries[0]["percentiles"]["F1_max"]["p95"] == pytest.approx(
+        np.percentile(ref["F1_max"], 95), rel=1e-15
+    )
+    check = summaries[0]["cross_check"]
+    assert check["subjects"] >= 4 * 4  # 4 chunks, at least their 4 spread subjects each
+    assert 0 <= check["max_relative_difference"] < check["tolerance"] == 1e-9
