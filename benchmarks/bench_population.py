@@ -35,7 +35,7 @@ def _worker_rss_mb() -> float:
 
 
 def _warm() -> None:
-    import humanbody.reports.population  # noqa: F401
+    import humanbody.reports.population
     import humanbody.spine.fast  # noqa: F401
 
 
@@ -48,20 +48,22 @@ def one(n: int, workers: int, chunk: int) -> dict:
 
     work = Path(tempfile.mkdtemp(prefix="hb-bench-pop-"))
     try:
-        with LocalCluster(
-            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
-        ) as cluster:
-            with Client(cluster) as client:
-                client.run(_warm)
-                start = time.perf_counter()
-                run = run_population(
-                    population_plan(n, seed=0),
-                    work / "pop.parquet",
-                    scheduler=cluster.scheduler_address,
-                    chunk=chunk,
-                )
-                wall = time.perf_counter() - start
-                worker_rss = max(client.run(_worker_rss_mb).values())
+        with (
+            LocalCluster(
+                n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+            ) as cluster,
+            Client(cluster) as client,
+        ):
+            client.run(_warm)
+            start = time.perf_counter()
+            run = run_population(
+                population_plan(n, seed=0),
+                work / "pop.parquet",
+                scheduler=cluster.scheduler_address,
+                chunk=chunk,
+            )
+            wall = time.perf_counter() - start
+            worker_rss = max(client.run(_worker_rss_mb).values())
         size = sum(p.stat().st_size for p in (work / "pop.parquet").rglob("*.parquet"))
     finally:
         shutil.rmtree(work, ignore_errors=True)

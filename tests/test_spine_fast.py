@@ -64,9 +64,7 @@ def test_parameters_equal_the_urdf_build_spine_writes():
         inertias = [model.inertias[j] for j in ids]
         np.testing.assert_allclose(p.masses[k], [i.mass for i in inertias], rtol=1e-12)
         np.testing.assert_allclose(p.coms[k], [i.lever[2] for i in inertias], rtol=1e-12)
-        np.testing.assert_allclose(
-            p.inertias[k], [i.inertia[1, 1] for i in inertias], rtol=1e-12
-        )
+        np.testing.assert_allclose(p.inertias[k], [i.inertia[1, 1] for i in inertias], rtol=1e-12)
         # joint i + 1 sits at length L_i along link i
         placements = [model.jointPlacements[j].translation[2] for j in ids[1:]]
         np.testing.assert_allclose(p.lengths[k, :2], placements, rtol=1e-12)
