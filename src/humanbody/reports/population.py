@@ -122,25 +122,58 @@ def summarise(columns: dict[str, np.ndarray]) -> dict:
     return out
 
 
+#: Rows per slice of the read-back statistics (keeps their temporaries small).
+_SLICE = 65536
+
+
+def _sum_sq(x: np.ndarray, centre: float) -> float:
+    return float(sum(np.sum((x[i : i + _SLICE] - centre) ** 2) for i in range(0, len(x), _SLICE)))
+
+
 def summarise_dataset(parts: list[Path]) -> dict:
     """``summarise`` of the Parquet files ``parts``, read back one column at a time.
 
-    The driver holds at most three columns of the whole population (height, mass and one
-    extreme: 24 MB at 1,000,000 subjects), never the per-chunk results; ``parts`` are read in
-    the order given (sorted paths make the sums, and so the correlations, independent of the
-    order the chunks finished in).
+    The driver holds three float64 columns of the population at a time (height and mass,
+    centred, and one extreme: 24 B a subject, 24 MB at 1,000,000 subjects, and the extreme's
+    Arrow buffer while it is read), never the chunks' results. Percentiles are
+    ``np.percentile``'s (in place); correlations are sum(x (h - mean h)) /
+    sqrt(sum((x - mean x)^2) sum((h - mean h)^2)), summed in slices (no BLAS: a BLAS thread
+    pool spin-waits on a loaded machine).
+    ``parts`` are read in the order given (sorted paths make the sums independent of the order
+    the chunks finished in).
     """
     import pyarrow.dataset as ds
 
-    data = ds.dataset([str(p) for p in parts], format="parquet")
+    data = ds.dataset([str(p) for p in parts], format="parquet")  # rows in the order of parts
+    n = data.count_rows()
 
     def column(name: str) -> np.ndarray:
-        return data.to_table(columns=[name]).column(name).to_numpy()
+        out, at = np.empty(n), 0
+        for batch in data.to_batches(columns=[name], use_threads=False):
+            out[at : at + batch.num_rows] = batch.column(0).to_numpy()
+            at += batch.num_rows
+        return out
 
-    height, mass = column("height_m"), column("mass_kg")
+    centred = {}
+    for key, name in (("correlation_height", "height_m"), ("correlation_mass", "mass_kg")):
+        y = column(name)
+        y -= y.mean()
+        centred[key] = (y, _sum_sq(y, 0.0))
     out: dict = {"percentiles": {}, "correlation_height": {}, "correlation_mass": {}}
     for name in EXTREME_COLUMNS:
-        _column_summary(out, name, column(name), height, mass)
+        x = column(name)
+        sxx = _sum_sq(x, float(x.mean()))
+        for key, (y, syy) in centred.items():
+            # sum(y) = 0, so sum(x y) = sum((x - mean x) y)
+            sxy = float(
+                sum(np.sum(x[i : i + _SLICE] * y[i : i + _SLICE]) for i in range(0, n, _SLICE))
+            )
+            ok = sxx > 0 and syy > 0
+            out[key][name] = sxy / math.sqrt(sxx * syy) if ok else float("nan")
+        values = np.percentile(x, PERCENTILES, overwrite_input=True)
+        out["percentiles"][name] = {
+            f"p{p}": float(v) for p, v in zip(PERCENTILES, values, strict=True)
+        }
     return out
 
 
