@@ -1537,3 +1537,59 @@ CONTROLS = (
         "Pinocchio's elbow moved 5 mm (our fibre length with it)",
     ),
 )
+
+
+# --- issue 15: the population fast path against Pinocchio's RNEA pipeline ---------------------
+def fast_path_vs_rnea(
+    perturb: Perturbation = None,
+    subjects: Subjects = VERIFY_SUBJECTS[:2],
+    stiffness: tuple[float, float, float] = (800.0, 400.0, 150.0),
+) -> float:
+    """Max relative difference of ``spine.fast`` (parameters from the table, closed form) against
+    Pinocchio's RNEA on the URDF chain ``build_spine`` writes, plus the chain's springs, along a
+    motion of all three joints; relative to each joint's largest torque.
+
+    Only subjects with estimated lengths (the fast path's domain).
+    """
+    from humanbody.dynamics import rnea_reference, spring_torques
+    from humanbody.spine.analysis import spine_motion
+    from humanbody.spine.fast import FastSpineModel, spine_parameters
+
+    motion = spine_motion((45.0, 60.0, 30.0), duration=0.2)
+    worst = 0.0
+    for subject, table in subjects:
+        chain = BUILDERS["spine"](subject, table=table, stiffness=stiffness)
+        robot = _robot(chain, perturb)
+        q, v, a = motion.q, motion.v, motion.a
+        ref = rnea_reference(robot, q, v, a) - spring_torques(robot, q)
+        p = spine_parameters(
+            [str(subject.sex)], [subject.height], [subject.mass], table=table, stiffness=stiffness
+        )
+        ours = FastSpineModel(motion).run(p).tau[0]
+        worst = max(worst, float((np.abs(ref - ours).max(axis=0) / np.abs(ref).max(axis=0)).max()))
+    return worst
+
+
+FAMILIES["fast_vs_rnea"] = "the population's closed-form fast path against Pinocchio's RNEA"
+
+REGISTRY = (
+    *REGISTRY,
+    CrossCheck(
+        "spine population fast path: torques with springs vs Pinocchio RNEA (relative)",
+        "fast_vs_rnea",
+        "Pinocchio's RNEA on the URDF build_spine writes, minus its springs' torques",
+        DYNAMICS_TOL,
+        "-",
+        "the same rigid bodies in two float64 evaluations, ~1e-15 relative; bound 1e-9 (issue 15)",
+        fast_path_vs_rnea,
+    ),
+)
+
+CONTROLS = (
+    *CONTROLS,
+    NegativeControl(
+        "spine population fast path: torques with springs vs Pinocchio RNEA (relative)",
+        scale_mass("neck_flexion", 1.0 + 1e-6),
+        "Pinocchio's neck mass 1e-6 too large (the fast path reads the table)",
+    ),
+)
