@@ -70,6 +70,10 @@ CROSS_CHECK_SPREAD = 4
 EXTREME_NAMES = tuple(f"{q}_{e}" for q in QUANTITIES for e in ("min", "max"))
 #: Subjects per block of the closed form (keeps each (subjects, frames) array in cache).
 BLOCK = 64
+#: The chain's length names, base to tip.
+SPINE_LENGTHS = ("trunk", "neck", "head")
+#: Springs per element: ``build_spine``'s ``Spring`` default count, the thesis's pairs.
+SPRINGS_PER_ELEMENT = 2
 
 
 @dataclass(frozen=True)
@@ -100,9 +104,6 @@ def _coefficients(tab: AnthropometricTable, sex: Sex) -> _SexCoefficients:
         trunk_rgyr_y=trunk.rgyr_transverse_fraction,  # the builder's radii are (sag, trans, long)
         head_neck_mass=tab.row("head", sex).mass_fraction,
     )
-
-
-SPINE_LENGTHS = ("trunk", "neck", "head")
 
 
 def spine_parameters(
@@ -153,7 +154,7 @@ def spine_parameters(
                 0.4 * m3 * r3**2,
             ]
         )
-    k = 2.0 * np.broadcast_to(np.asarray(stiffness, dtype=float), (n, 3))  # pairs of springs
+    k = SPRINGS_PER_ELEMENT * np.broadcast_to(np.asarray(stiffness, dtype=float), (n, 3))
     return PlanarChain(masses, coms, lengths, inertias, k.copy(), coms.copy(), g=g)
 
 
