@@ -11,13 +11,15 @@ from pathlib import Path
 
 import numpy as np
 
+from humanbody.constants import POPULATION_CHUNK
 from humanbody.exceptions import SchedulerUnreachable
 from humanbody.files import output_dir, write_parquet, write_text
-from humanbody.population import Population
+from humanbody.population import Population, PopulationPlan
+from humanbody.spine.fast import CROSS_CHECK_RTOL
 from humanbody.spine.population import COLUMNS, EXTREME_COLUMNS, analyse_chunk
 
 #: Subjects per Dask task.
-DEFAULT_CHUNK = 2000
+DEFAULT_CHUNK = POPULATION_CHUNK
 #: How many times Dask re-runs a failed chunk before it is reported as failed.
 RETRIES = 2
 #: Seconds to wait for a ``--scheduler`` to answer.
@@ -103,24 +105,86 @@ def connect(scheduler: str, workers: int):
         raise SchedulerUnreachable(scheduler, CONNECT_TIMEOUT_S, reason) from None
 
 
+def _column_summary(out: dict, name: str, x: np.ndarray, height, mass) -> None:
+    out["percentiles"][name] = {
+        f"p{p}": float(v) for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES), strict=True)
+    }
+    for key, y in (("correlation_height", height), ("correlation_mass", mass)):
+        ok = np.std(x) > 0 and np.std(y) > 0
+        out[key][name] = float(np.corrcoef(x, y)[0, 1]) if ok else float("nan")
+
+
 def summarise(columns: dict[str, np.ndarray]) -> dict:
     """Percentiles of every extreme, and its correlation with height and mass."""
     out: dict = {"percentiles": {}, "correlation_height": {}, "correlation_mass": {}}
     for name in EXTREME_COLUMNS:
-        x = columns[name]
-        out["percentiles"][name] = {
-            f"p{p}": float(v)
-            for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES), strict=True)
-        }
-        for key, other in (("correlation_height", "height_m"), ("correlation_mass", "mass_kg")):
-            y = columns[other]
-            ok = np.std(x) > 0 and np.std(y) > 0
-            out[key][name] = float(np.corrcoef(x, y)[0, 1]) if ok else float("nan")
+        _column_summary(out, name, columns[name], columns["height_m"], columns["mass_kg"])
     return out
 
 
+#: Rows per slice of the read-back statistics (keeps their temporaries small).
+_SLICE = 65536
+
+
+def _sum_sq(x: np.ndarray, centre: float) -> float:
+    return float(sum(np.sum((x[i : i + _SLICE] - centre) ** 2) for i in range(0, len(x), _SLICE)))
+
+
+def summarise_dataset(parts: list[Path]) -> dict:
+    """``summarise`` of the Parquet files ``parts``, read back one column at a time.
+
+    The driver holds three float64 columns of the population at a time (height and mass,
+    centred, and one extreme: 24 B a subject, 24 MB at 1,000,000 subjects, and the extreme's
+    Arrow buffer while it is read), never the chunks' results. Percentiles are
+    ``np.percentile``'s (in place); correlations are sum(x (h - mean h)) /
+    sqrt(sum((x - mean x)^2) sum((h - mean h)^2)), summed in slices (no BLAS: a BLAS thread
+    pool spin-waits on a loaded machine).
+    ``parts`` are read in the order given (sorted paths make the sums independent of the order
+    the chunks finished in).
+    """
+    import pyarrow.dataset as ds
+
+    data = ds.dataset([str(p) for p in parts], format="parquet")  # rows in the order of parts
+    n = data.count_rows()
+
+    def column(name: str) -> np.ndarray:
+        out, at = np.empty(n), 0
+        for batch in data.to_batches(columns=[name], use_threads=False):
+            out[at : at + batch.num_rows] = batch.column(0).to_numpy()
+            at += batch.num_rows
+        return out
+
+    centred = {}
+    for key, name in (("correlation_height", "height_m"), ("correlation_mass", "mass_kg")):
+        y = column(name)
+        y -= y.mean()
+        centred[key] = (y, _sum_sq(y, 0.0))
+    out: dict = {"percentiles": {}, "correlation_height": {}, "correlation_mass": {}}
+    for name in EXTREME_COLUMNS:
+        x = column(name)
+        sxx = _sum_sq(x, float(x.mean()))
+        for key, (y, syy) in centred.items():
+            # sum(y) = 0, so sum(x y) = sum((x - mean x) y)
+            sxy = float(
+                sum(np.sum(x[i : i + _SLICE] * y[i : i + _SLICE]) for i in range(0, n, _SLICE))
+            )
+            ok = sxx > 0 and syy > 0
+            out[key][name] = sxy / math.sqrt(sxx * syy) if ok else float("nan")
+        values = np.percentile(x, PERCENTILES, overwrite_input=True)
+        out["percentiles"][name] = {
+            f"p{p}": float(v) for p, v in zip(PERCENTILES, values, strict=True)
+        }
+    return out
+
+
+def _draw_and_run(task: Callable[..., dict], plan: PopulationPlan, a: int, b: int) -> dict:
+    """A Dask task: draw subjects a..b-1 of ``plan`` on the worker, then run ``task`` on them."""
+    p = plan.draw(a, b)
+    return task(p.ids, p.sex, p.height, p.mass)
+
+
 def run_population(
-    population: Population,
+    population: Population | PopulationPlan,
     out: str | Path,
     *,
     scheduler: str = "local",
@@ -131,10 +195,16 @@ def run_population(
 ) -> PopulationRun:
     """Analyse ``population`` in chunks on Dask; write ``out`` (a folder: a Parquet dataset).
 
+    A ``PopulationPlan`` is drawn chunk by chunk on the workers (the driver never holds the
+    population; the dataset is the same as for ``plan.draw()``); a ``Population`` is sent to
+    them in slices.
+
     ``out`` holds ``sex=female/part-K.parquet`` and ``sex=male/part-K.parquet`` (hive
     partitioning; ``pyarrow.dataset.dataset(out, partitioning="hive")`` reads it), one part per
     chunk and sex, written as chunks complete (memory stays one chunk per worker), and
-    ``_summary.json`` (the leading underscore keeps dataset readers off it). Dask re-runs a
+    ``_summary.json`` (the leading underscore keeps dataset readers off it; its percentiles and
+    correlations are computed from the written files, read back a column at a time, so the
+    driver's memory does not grow with the population). Dask re-runs a
     chunk that raises ``RETRIES`` times; if it still fails, its subjects are listed in the
     summary, never silently dropped.
 
@@ -151,39 +221,47 @@ def run_population(
     try:
         n_workers = len(client.scheduler_info()["workers"])
         start = time.perf_counter()
-        bounds = [(a, min(a + chunk, len(population))) for a in range(0, len(population), chunk)]
+        n = len(population)
+        planned = isinstance(population, PopulationPlan)
+        bounds = [(a, min(a + chunk, n)) for a in range(0, n, chunk)]
+
+        def subject(i: int) -> int:
+            return i if planned else int(population.ids[i])  # type: ignore[union-attr]
+
         futures = {}
         for k, (a, b) in enumerate(bounds):
+            if planned:
+                args: tuple = (_draw_and_run, task, population, a, b)
+            else:
+                args = (
+                    task,
+                    population.ids[a:b],  # type: ignore[union-attr]
+                    population.sex[a:b],  # type: ignore[union-attr]
+                    population.height[a:b],  # type: ignore[union-attr]
+                    population.mass[a:b],  # type: ignore[union-attr]
+                )
             f = client.submit(
-                task,
-                population.ids[a:b],
-                population.sex[a:b],
-                population.height[a:b],
-                population.mass[a:b],
-                retries=RETRIES,
-                pure=False,
-                key=f"humanbody-population-{k}-{a}",
+                *args, retries=RETRIES, pure=False, key=f"humanbody-population-{k}-{a}"
             )
             futures[f] = (k, a, b)
         failed: list[tuple[int, int, str]] = []
         retried: list[tuple[int, int, str]] = []
         files: list[Path] = []
-        kept: dict[str, list[np.ndarray]] = {
-            c: [] for c in ("height_m", "mass_kg", *EXTREME_COLUMNS)
-        }
-        written = 0
+        parts: list[Path] = []
+        written = checked = 0
+        worst = 0.0
         with output_dir(out, overwrite=overwrite, command="population") as tmp:
             for f in as_completed(futures):
                 k, a, b = futures[f]
                 if f.status != "finished":
                     err = f.exception()
                     reason = f"{type(err).__name__}: {str(err).splitlines()[0] if str(err) else ''}"
-                    failed.append((int(population.ids[a]), int(population.ids[b - 1]), reason))
+                    failed.append((subject(a), subject(b - 1), reason))
                     continue
                 columns = f.result()
                 why = _rerun_reason(client, f.key)
                 if why is not None:
-                    retried.append((int(population.ids[a]), int(population.ids[b - 1]), why))
+                    retried.append((subject(a), subject(b - 1), why))
                 f.release()
                 for sex in np.unique(columns["sex"]):
                     where = columns["sex"] == sex
@@ -192,11 +270,13 @@ def run_population(
                     names = [c for c in COLUMNS if c != "sex"]
                     write_parquet(part, names, [[columns[c][where] for c in names]])
                     files.append(Path(out) / part.relative_to(tmp))
-                for c in kept:
-                    kept[c].append(np.asarray(columns[c], dtype=float))
+                    parts.append(part)
                 written += len(columns["subject"])
+                checked += len(columns.get("cross_checked", ()))
+                worst = max(worst, float(np.max(columns.get("cross_check_max", [0.0]))))
+                del columns
             seconds = time.perf_counter() - start
-            summary = summarise({c: np.concatenate(v) for c, v in kept.items()}) if written else {}
+            summary = summarise_dataset(sorted(parts)) if written else {}
             summary.update(
                 {
                     "subjects_asked": len(population),
@@ -209,10 +289,15 @@ def run_population(
                         for a, b, r in sorted(retried)
                     ],
                     "seed": population.seed,
-                    "table": population.table,
+                    "table": population.table.key if planned else population.table,  # type: ignore[union-attr]
                     "workers": n_workers,
                     "seconds": seconds,
                     "subjects_per_second": written / seconds if seconds > 0 else math.nan,
+                    "cross_check": {
+                        "subjects": checked,
+                        "max_relative_difference": worst,
+                        "tolerance": CROSS_CHECK_RTOL,
+                    },
                 }
             )
             write_text(tmp / "_summary.json", json.dumps(summary, indent=1, sort_keys=True) + "\n")
@@ -222,7 +307,7 @@ def run_population(
         if cluster is not None:
             cluster.close()
     return PopulationRun(
-        len(population),
+        n,
         written,
         tuple(failed),
         seconds,
