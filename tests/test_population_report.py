@@ -215,3 +215,21 @@ def test_small_dataset_says_the_surrogate_is_skipped(dataset, tmp_path, monkeypa
     text = files[-1].read_text()
     assert f"Skipped: {N} subjects, fewer than the {N + 1}" in text
     assert f"{N} subjects in this dataset of {N} asked" in text  # from _summary.json
+
+
+def test_a_report_that_fails_leaves_no_dataset(tmp_path, monkeypatch):
+    """The report is written inside the dataset before it is moved into place: a full disk while
+    writing it leaves no output folder (and no temporary one), one line, exit 1."""
+    import errno
+
+    from humanbody.reports import population_report
+
+    def full(out, run=None, **kw):
+        raise OSError(errno.ENOSPC, "No space left on device", str(out / "_report" / "report.md"))
+
+    monkeypatch.setattr(population_report, "write_population_report", full)
+    out = tmp_path / "pop.parquet"
+    status, _, err = run_main(["population", "--n", 50, "--workers", 1, "-o", out])
+    assert status == 1 and "No space left on device" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+    assert not out.exists() and list(tmp_path.iterdir()) == []

@@ -579,6 +579,8 @@ def cmd_population(args: argparse.Namespace) -> int:
     )
     # drawn chunk by chunk on the workers: the driver never holds the population
     population = population_plan(args.n, sex=args.sex, seed=args.seed, table=table)
+    from humanbody.reports.population_report import write_population_report
+
     run = run_population(
         population,
         args.output,
@@ -586,6 +588,7 @@ def cmd_population(args: argparse.Namespace) -> int:
         workers=args.workers,
         chunk=args.chunk,
         overwrite=args.overwrite,
+        finish=write_population_report,  # inside the dataset before it is moved into place
     )
     print(
         f"{run.written} of {run.n} subjects analysed on {run.workers} Dask worker(s) in "
@@ -593,9 +596,7 @@ def cmd_population(args: argparse.Namespace) -> int:
         f"{_shown(args, str(args.output))}"
     )
     if run.written:
-        from humanbody.reports.population_report import write_population_report
-
-        report = write_population_report(args.output, run)[-1]
+        report = Path(args.output) / "_report" / "report.md"
         print(f"summary and figures: {_shown(args, str(report))}")
     for first, last, reason in run.retried:
         print(f"retried: subjects {first}-{last}: {reason}", file=sys.stderr)

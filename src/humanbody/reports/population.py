@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -192,6 +192,7 @@ def run_population(
     chunk: int = DEFAULT_CHUNK,
     task: Callable[..., dict] = analyse_chunk,
     overwrite: bool = False,
+    finish: Callable[[Path], Sequence[Path]] | None = None,
 ) -> PopulationRun:
     """Analyse ``population`` in chunks on Dask; write ``out`` (a folder: a Parquet dataset).
 
@@ -206,7 +207,9 @@ def run_population(
     correlations are computed from the written files, read back a column at a time, so the
     driver's memory does not grow with the population). Dask re-runs a
     chunk that raises ``RETRIES`` times; if it still fails, its subjects are listed in the
-    summary, never silently dropped.
+    summary, never silently dropped. ``finish(folder)``, when given and subjects were written,
+    runs on the finished dataset before it is moved into place (the summary report), so that
+    ``out`` appears complete or not at all; it returns the paths it wrote.
 
     Raises:
         SchedulerUnreachable: ``scheduler`` does not answer.
@@ -302,6 +305,8 @@ def run_population(
             )
             write_text(tmp / "_summary.json", json.dumps(summary, indent=1, sort_keys=True) + "\n")
             files.append(Path(out) / "_summary.json")
+            if finish is not None and written:
+                files += [Path(out) / Path(f).relative_to(tmp) for f in finish(tmp)]
     finally:
         client.close()
         if cluster is not None:
