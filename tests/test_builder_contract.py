@@ -16,6 +16,7 @@ from tests.subjects import ALL
 SEGMENTS = {
     "arm": ("upper_arm", "forearm", "hand"),
     "arm3": ("upper_arm", "forearm", "hand"),
+    "elbow": ("upper_arm", "forearm", "hand"),  # arm3 with the muscles: the same segments
     "body": ("head", "trunk", "upper_arm", "forearm", "hand", "thigh", "shank", "foot"),
     "leg": ("thigh", "shank", "foot"),
     "spine": ("trunk", "head"),
@@ -104,7 +105,7 @@ def test_unknown_chain_is_refused():
     from humanbody import build
     from humanbody.exceptions import UnknownChain
 
-    with pytest.raises(UnknownChain, match="arm, arm3, body, leg, spine"):
+    with pytest.raises(UnknownChain, match="arm, arm3, body, elbow, leg, spine"):
         build("neck", ALL[0]())
 
 

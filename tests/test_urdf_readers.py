@@ -69,7 +69,9 @@ def test_metadata_round_trips(kind):
     """Provenance, lengths, springs and muscles read back from the <humanbody> element."""
     chain = BUILDERS[kind](tall_measured())
     meta = read_metadata(to_string(chain))
-    assert meta.kind == kind
+    # The elbow chain is arm3's skeleton with muscles: its kind (marker set, viewer placement)
+    # stays arm3's.
+    assert meta.kind == ("arm3" if kind == "elbow" else kind)
     assert meta.effector == "effector"
     assert meta.provenance["table"] == "deLeva1996"
     assert meta.provenance["height_m"] == "1.95"

@@ -8,6 +8,7 @@ from humanbody.body import Chain
 from humanbody.builders.arm import build_arm
 from humanbody.builders.arm3 import build_arm3
 from humanbody.builders.body import build_body
+from humanbody.builders.elbow import build_elbow
 from humanbody.builders.leg import build_leg
 from humanbody.builders.spine import build_spine
 from humanbody.exceptions import UnknownChain
@@ -20,6 +21,7 @@ BUILDERS: dict[str, Builder] = {
     "arm": build_arm,
     "arm3": build_arm3,
     "body": build_body,
+    "elbow": build_elbow,
     "leg": build_leg,
     "spine": build_spine,
 }
