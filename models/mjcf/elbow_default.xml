@@ -139,6 +139,11 @@
           </body>
           <body name="TRI_wrap" pos="0.2846188158937819 0.0052653018356506424 0.0032176844551198374" euler="-1.5707963267948966 0.0 0.0">
             <site name="TRI_wrap" pos="0 0 0" />
+            <geom name="TRI" type="cylinder" size="0.015600894327853755 0.03120178865570751" rgba="0.3 0.6 0.9 0.4" contype="0" conaffinity="0" group="2" mass="0" />
+            <site name="BRA_TRI_side" pos="0.0 0.03120178865570751 0.0" />
+            <site name="TRIlong_TRI_side" pos="0.0 -0.03120178865570751 0.0" />
+            <site name="TRIlat_TRI_side" pos="0.0 -0.03120178865570751 0.0" />
+            <site name="TRImed_TRI_side" pos="0.0 -0.03120178865570751 0.0" />
           </body>
         </body>
       </body>
@@ -169,30 +174,64 @@
     </spatial>
     <spatial name="BIClong">
       <site site="BIClong_P1" />
+      <site site="BIClong_P2" />
+      <site site="BIClong_P3" />
+      <site site="BIClong_P4" />
+      <site site="BIClong_P5" />
+      <site site="BIClong_P6" />
+      <site site="BIClong_P7" />
+      <site site="BIClong_P8" />
       <site site="BIClong_P9" />
     </spatial>
     <spatial name="BICshort">
       <site site="BICshort_P1" />
+      <site site="BICshort_P2" />
+      <site site="BICshort_P3" />
+      <site site="BICshort_P4" />
+      <site site="BICshort_P5" />
       <site site="BICshort_P6" />
     </spatial>
     <spatial name="BRA">
       <site site="BRA_P1" />
+      <geom geom="TRI" sidesite="BRA_TRI_side" />
       <site site="BRA_P2" />
     </spatial>
     <spatial name="BRD">
       <site site="BRD_P1" />
+      <site site="BRD_P2" />
       <site site="BRD_P3" />
     </spatial>
     <spatial name="TRIlong">
       <site site="TRIlong_P1" />
+      <geom geom="TRI" sidesite="TRIlong_TRI_side" />
+      <site site="TRIlong_P2" />
+      <geom geom="TRI" sidesite="TRIlong_TRI_side" />
+      <site site="TRIlong_P3" />
+      <geom geom="TRI" sidesite="TRIlong_TRI_side" />
+      <site site="TRIlong_P4" />
+      <geom geom="TRI" sidesite="TRIlong_TRI_side" />
       <site site="TRIlong_P5" />
     </spatial>
     <spatial name="TRIlat">
       <site site="TRIlat_P1" />
+      <geom geom="TRI" sidesite="TRIlat_TRI_side" />
+      <site site="TRIlat_P2" />
+      <geom geom="TRI" sidesite="TRIlat_TRI_side" />
+      <site site="TRIlat_P3" />
+      <geom geom="TRI" sidesite="TRIlat_TRI_side" />
+      <site site="TRIlat_P4" />
+      <geom geom="TRI" sidesite="TRIlat_TRI_side" />
       <site site="TRIlat_P5" />
     </spatial>
     <spatial name="TRImed">
       <site site="TRImed_P1" />
+      <geom geom="TRI" sidesite="TRImed_TRI_side" />
+      <site site="TRImed_P2" />
+      <geom geom="TRI" sidesite="TRImed_TRI_side" />
+      <site site="TRImed_P3" />
+      <geom geom="TRI" sidesite="TRImed_TRI_side" />
+      <site site="TRImed_P4" />
+      <geom geom="TRI" sidesite="TRImed_TRI_side" />
       <site site="TRImed_P5" />
     </spatial>
   </tendon>

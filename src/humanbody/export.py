@@ -20,9 +20,13 @@ What is carried over, exactly (the URDF's own number texts are copied, never re-
   ``ExpressionBasedBushingForce`` between a ground frame at the rest point and a frame at the
   attachment, ``Fx_expression`` = K delta_x (OpenSim applies the expressions as the bushing's
   resisting force, -Fx on the attachment: tested), the other five components 0;
-* muscles: a spatial tendon (MJCF) / a ``GeometryPath`` (OpenSim) through the same two points,
-  with a MuJoCo ``muscle`` actuator or an OpenSim ``DeGrooteFregly2016Muscle`` of the given
-  maximum isometric force, optimal fibre length and tendon slack length;
+* muscles: a spatial tendon (MJCF) / a ``GeometryPath`` (OpenSim) through the same points
+  (origin, every via point in order, insertion), with a MuJoCo ``muscle`` actuator or an
+  OpenSim ``DeGrooteFregly2016Muscle`` of the given maximum isometric force, optimal fibre
+  length and tendon slack length;
+* wrap cylinders: a contact-free, massless cylinder geom on the wrap frame's body, referenced by
+  the tendon between each two of its sites with a side site on the muscle's fixed side (MJCF),
+  or a ``WrapCylinder`` with a quadrant and a ``PathWrap`` (OpenSim);
 * markers (OpenSim): the default marker set of the chain (``src/humanbody/data/marker_sets/``).
 """
 
@@ -50,6 +54,15 @@ FORMATS = ("mjcf", "osim")
 SUFFIXES = {"mjcf": ".xml", "osim": ".osim"}
 #: MuJoCo's default operating range of a muscle [optimal fibre lengths].
 MUJOCO_MUSCLE_RANGE = (0.75, 1.05)
+#: A wrap cylinder's geom in MJCF: half its length [radii] (drawing only: MuJoCo's wrapping, as
+#: ours, treats the cylinder as infinite), its colour and its geom group (visuals are group 1).
+MJCF_WRAP_HALF_LENGTH = 2.0
+MJCF_WRAP_RGBA = "0.3 0.6 0.9 0.4"
+MJCF_WRAP_GROUP = "2"
+#: Distance of a muscle's side site from the wrap cylinder's axis [radii]. MuJoCo uses only its
+#: direction about the axis (projected and scaled to the radius); a side site inside the
+#: cylinder would make the tendon pass through it instead.
+MJCF_SIDESITE_DISTANCE = 2.0
 
 Array = npt.NDArray[np.float64]
 
@@ -194,13 +207,32 @@ class _Urdf:
         return xyz, rpy, m, i
 
     def check_muscles(self, muscles: dict[str, MuscleExport] | None) -> None:
+        wraps = {w.name: w for w in self.meta.wraps}
+        for w in self.meta.wraps:
+            if w.frame not in self.links:
+                raise ExportError(
+                    self.robot.source,
+                    f"wrap {w.name} frame",
+                    f"names frame {w.frame!r}, which is not a link of the model",
+                )
         for m in self.meta.muscles:
-            for field, frame in (("origin", m.origin_frame), ("insertion", m.insertion_frame)):
+            points = [("origin", m.origin_frame)]
+            points += [(f"via point {k}", f) for k, f in enumerate(m.via_frames, start=1)]
+            points.append(("insertion", m.insertion_frame))
+            for field, frame in points:
                 if frame not in self.links:
                     raise ExportError(
                         self.robot.source,
                         f"muscle {m.name} {field}",
                         f"names frame {frame!r}, which is not a link of the model",
+                    )
+            for name in m.wraps:
+                if name not in wraps:
+                    raise ExportError(
+                        self.robot.source,
+                        f"muscle {m.name} wraps",
+                        f"names wrap {name!r}, which the model lacks "
+                        f"({sorted(wraps) or 'it has none'})",
                     )
         unknown = set(muscles or {}) - {m.name for m in self.meta.muscles}
         if unknown:
@@ -279,6 +311,14 @@ def mjcf_element(
     """
     urdf = _Urdf(_robot(source))
     urdf.check_muscles(muscles)
+    for m in urdf.meta.muscles:
+        if len(m.wraps) > 1:
+            raise ExportError(
+                urdf.robot.source,
+                f"muscle {m.name} wraps",
+                f"{' '.join(m.wraps)}: MJCF carries one wrap cylinder per muscle (MuJoCo needs a "
+                "site between two wrap geoms)",
+            )
     urdf.warn_plain("MJCF")
     root = ET.Element("mujoco", model=urdf.name)
     ET.SubElement(
@@ -347,12 +387,44 @@ def mjcf_element(
             biasprm=f"0 {_num(-s.stiffness * s.count)} 0",
             ctrllimited="false",
         )
+    wraps = {w.name: w for w in urdf.meta.wraps}
+    for w in urdf.meta.wraps:
+        ET.SubElement(
+            bodies[w.frame],
+            "geom",
+            name=w.name,
+            type="cylinder",
+            size=f"{_num(w.radius)} {_num(MJCF_WRAP_HALF_LENGTH * w.radius)}",
+            rgba=MJCF_WRAP_RGBA,
+            contype="0",
+            conaffinity="0",
+            group=MJCF_WRAP_GROUP,
+            mass="0",
+        )
     if urdf.meta.muscles:
         tendons = ET.SubElement(root, "tendon")
         for m in urdf.meta.muscles:
             spatial = ET.SubElement(tendons, "spatial", name=m.name)
-            ET.SubElement(spatial, "site", site=m.origin_frame)
-            ET.SubElement(spatial, "site", site=m.insertion_frame)
+            # Ours tries the wrap on every segment (muscle.path.muscle_path): so does the tendon,
+            # a geom between each two sites; MuJoCo leaves a segment straight where ours does.
+            wrap = {}
+            if m.wraps:
+                w = wraps[m.wraps[0]]
+                wrap["geom"] = w.name
+                quadrant = _quadrant(urdf, w.frame, m.origin_frame, m.wrap_sense)
+                if quadrant != "all":
+                    wrap["sidesite"] = f"{m.name}_{w.name}_side"
+                    ET.SubElement(
+                        bodies[w.frame],
+                        "site",
+                        name=wrap["sidesite"],
+                        pos=_vec(MJCF_SIDESITE_DISTANCE * w.radius * _QUADRANT_AXES[quadrant]),
+                    )
+            frames = (m.origin_frame, *m.via_frames, m.insertion_frame)
+            for k, frame in enumerate(frames):
+                if k and wrap:
+                    ET.SubElement(spatial, "geom", wrap)
+                ET.SubElement(spatial, "site", site=frame)
             p = (muscles or {}).get(m.name)
             if p is None:
                 continue
@@ -492,6 +564,11 @@ def _custom_joint(joints: ET.Element, j: _Joint, parent_path: str) -> None:
 OSIM_WRAP_LENGTH = 0.5
 #: OpenSim's quadrants, by the angle of their half-plane's direction about the cylinder's z.
 _QUADRANTS = (("+x", 0.0), ("+y", math.pi / 2), ("-x", math.pi), ("-y", -math.pi / 2))
+#: Unit vector of each quadrant in the cylinder's frame (MJCF side sites).
+_QUADRANT_AXES = {
+    name: np.array([round(math.cos(angle)), round(math.sin(angle)), 0.0])
+    for name, angle in _QUADRANTS
+}
 #: De Groote et al. (2016)'s tendon curve f_T = c1 exp(k_T (l - c2)) - c3.
 _DG_TENDON_C = (0.2, 0.995, 0.25)
 
