@@ -3,6 +3,8 @@ named frame, inverse dynamics with the springs, muscle length and moment arms)."
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -13,7 +15,7 @@ from humanbody.dynamics import spring_torques
 from humanbody.export import MuscleExport, export, to_mjcf
 from humanbody.model import load_model
 from humanbody.muscle.biceps import muscle_exports
-from humanbody.muscle.path import path_kinematics
+from humanbody.muscle.path import muscle_path, path_kinematics
 from humanbody.urdf import to_string
 from tests.cli import assert_bad_input, run_main
 from tests.subjects import short_female, tall_measured
@@ -169,43 +171,222 @@ def test_spring_force_is_our_law_by_hand():
     )
 
 
-@pytest.mark.parametrize("subject", SUBJECTS)
-def test_mujoco_muscle_length_and_moment_arm_equal_ours(subject):
-    robot = load_model(_chain("arm3", subject))
-    m, d = _mujoco(robot)
-    m.opt.jacobian = mujoco.mjtJacobian.mjJAC_DENSE
-    muscle = robot.metadata.muscles[0]
-    rng = np.random.default_rng(5)
-    q = np.array([_random_state(robot, rng)[0] for _ in range(60)])
-    ours = path_kinematics(robot, muscle.origin_frame, muscle.insertion_frame, q, 0 * q)
-    tendon = m.tendon(muscle.name).id
-    worst_l = worst_r = 0.0
+def _our_paths(robot, q):
+    """Every muscle's path by ``muscle.path.muscle_path`` (via points and wrap) on ``q``."""
+    wraps = {w.name: (w.frame, w.radius) for w in robot.metadata.wraps}
+    out = {}
+    for spec in robot.metadata.muscles:
+        frames = (spec.origin_frame, *spec.via_frames, spec.insertion_frame)
+        wrap = (*wraps[spec.wraps[0]], spec.wrap_sense) if spec.wraps else None
+        out[spec.name] = muscle_path(robot, frames, q, wrap=wrap, muscle=spec.name)
+    return out
+
+
+def _mujoco_paths(robot, m, d, q):
+    """(N, ntendon) ten_length and (N, ntendon, nv) -ten_J in Pinocchio's order."""
+    lengths = np.zeros((len(q), m.ntendon))
+    arms = np.zeros((len(q), m.ntendon, robot.model.nv))
     for k in range(len(q)):
         _set_state(robot, m, d, q[k], 0 * q[k], 0 * q[k])
-        mujoco.mj_forward(m, d)
-        worst_l = max(worst_l, abs(d.ten_length[tendon] - ours.length[k]))
-        jac = d.ten_J.reshape(m.ntendon, m.nv)[tendon]  # dense (mjJAC_DENSE)
-        for name in robot.joint_names:
+        mujoco.mj_fwdPosition(m, d)
+        lengths[k] = d.ten_length
+        jac = d.ten_J.reshape(m.ntendon, m.nv)
+        for name in _joints(robot):
             j = robot.model.joints[robot.model.getJointId(name)]
-            worst_r = max(
-                worst_r, abs(-jac[m.joint(name).dofadr[0]] - ours.moment_arms[k, j.idx_v])
-            )
-    assert worst_l <= TOL and worst_r <= TOL, (worst_l, worst_r)
+            arms[k, :, j.idx_v] = -jac[:, m.joint(name).dofadr[0]]  # MuJoCo: dl/dq; ours -dl/dq
+    return lengths, arms
 
 
-def test_muscle_actuator_carries_our_parameters():
+MUSCLE_CASES = [(k, s) for k in ("arm3", "elbow") for s in SUBJECTS]
+
+
+@pytest.mark.parametrize(("kind", "subject"), MUSCLE_CASES)
+def test_mujoco_muscle_length_and_moment_arm_equal_ours(kind, subject):
+    """Every muscle (arm3's straight biceps; the elbow's seven with via points and the TRI
+    cylinder) at random configurations over the joints' whole ranges."""
+    robot = load_model(_chain(kind, subject))
+    m, d = _mujoco(robot)
+    rng = np.random.default_rng(5)
+    q = np.array([_random_state(robot, rng)[0] for _ in range(200)])
+    ours = _our_paths(robot, q)
+    lengths, arms = _mujoco_paths(robot, m, d, q)
+    wrapped = 0
+    for name, path in ours.items():
+        t = m.tendon(name).id
+        assert np.abs(lengths[:, t] - path.length).max() <= TOL, name
+        assert np.abs(arms[:, t] - path.moment_arms).max() <= TOL, name
+        wrapped += int(path.wrapped.sum())
+    if kind == "elbow":
+        assert wrapped > 100  # the wrap engages in many of the states
+
+
+def test_straight_path_is_path_kinematics():
+    """arm3's biceps: muscle_path with no via point and no wrap is path_kinematics."""
     robot = load_model(_chain("arm3", DEFAULT_SUBJECT))
+    spec = robot.metadata.muscles[0]
+    rng = np.random.default_rng(6)
+    q = np.array([_random_state(robot, rng)[0] for _ in range(20)])
+    a = path_kinematics(robot, spec.origin_frame, spec.insertion_frame, q, 0 * q)
+    b = _our_paths(robot, q)[spec.name]
+    assert np.abs(a.length - b.length).max() <= 1e-15
+    assert np.abs(a.moment_arms - b.moment_arms).max() <= 1e-15
+
+
+def test_tendon_passes_every_via_point_in_order_and_the_wrap_between():
+    """MuJoCo's compiled tendon: the muscle's sites in the URDF's order, and for a wrapping
+    muscle the TRI cylinder (with the muscle's side site) between each two of them."""
+    robot = load_model(_chain("elbow", DEFAULT_SUBJECT))
     m, _ = _mujoco(robot)
-    p = muscle_exports(robot.metadata)["biceps_brevis"]
-    a = m.actuator("biceps_brevis").id
-    # MuJoCo's muscle: L0 = (lr1 - lr0) / (range1 - range0) is the optimal fibre length,
-    # lr0 - range0 L0 the tendon slack length, gainprm[2] the force.
-    lr0, lr1 = m.actuator_lengthrange[a]
-    r0, r1 = m.actuator_gainprm[a, :2]
-    l0 = (lr1 - lr0) / (r1 - r0)
-    assert l0 == pytest.approx(p.optimal_fiber_length, rel=1e-12)
-    assert lr0 - r0 * l0 == pytest.approx(p.tendon_slack_length, rel=1e-12)
-    assert m.actuator_gainprm[a, 2] == p.max_isometric_force
+    geom = m.geom("TRI")
+    wrap = robot.metadata.wraps[0]
+    assert m.geom_type[geom.id] == mujoco.mjtGeom.mjGEOM_CYLINDER
+    assert m.geom_size[geom.id, 0] == wrap.radius
+    assert m.body(m.geom_bodyid[geom.id]).name == wrap.frame
+    assert m.geom_contype[geom.id] == m.geom_conaffinity[geom.id] == 0
+    assert m.geom_group[geom.id] == 2
+    assert np.all(m.geom_pos[geom.id] == 0) and np.all(m.geom_quat[geom.id] == [1, 0, 0, 0])
+    for spec in robot.metadata.muscles:
+        t = m.tendon(spec.name).id
+        span = slice(m.tendon_adr[t], m.tendon_adr[t] + m.tendon_num[t])
+        types, ids, prm = m.wrap_type[span], m.wrap_objid[span], m.wrap_prm[span]
+        frames = (spec.origin_frame, *spec.via_frames, spec.insertion_frame)
+        sites = [
+            m.site(i).name
+            for i, ty in zip(ids, types, strict=True)
+            if ty == mujoco.mjtWrap.mjWRAP_SITE
+        ]
+        assert sites == list(frames), spec.name
+        if not spec.wraps:
+            assert len(types) == len(frames), spec.name
+            continue
+        # site, cylinder, site, ..., cylinder, site
+        assert len(types) == 2 * len(frames) - 1
+        assert set(types[1::2].tolist()) == {int(mujoco.mjtWrap.mjWRAP_CYLINDER)}
+        assert set(ids[1::2].tolist()) == {geom.id}
+        assert len(set(prm[1::2])) == 1
+        side = m.site(int(prm[1]))  # wrap_prm of a wrap geom: its side site's id
+        assert side.name == f"{spec.name}_TRI_side"
+        assert m.body(m.site_bodyid[side.id]).name == wrap.frame
+        # Outside the cylinder, on the side of the muscle's sense of travel: the triceps
+        # (sense +1) posterior, -y of the cylinder's frame; BRA (sense -1) anterior, +y.
+        pos = m.site_pos[side.id]
+        assert pos[0] == pos[2] == 0 and pos[1] == -spec.wrap_sense * 2 * wrap.radius
+
+
+def _nearest_to_axis(robot, spec, q):
+    """For each segment of ``spec``'s path at ``q``, by hand: the distance of the straight
+    line's nearest point from the cylinder's axis [radii], and the sense of travel about it."""
+    import pinocchio as pin
+
+    data = robot.model.createData()
+    wrap = next(w for w in robot.metadata.wraps if w.name == spec.wraps[0])
+    pin.framesForwardKinematics(robot.model, data, q)
+    c = data.oMf[robot.frame_id(wrap.frame)]
+    frames = (spec.origin_frame, *spec.via_frames, spec.insertion_frame)
+    pts = [c.rotation.T @ (data.oMf[robot.frame_id(f)].translation - c.translation) for f in frames]
+    out = []
+    for a, b in itertools.pairwise(pts):
+        a2, d2 = a[:2], b[:2] - a[:2]
+        t = min(1.0, max(0.0, -float(a2 @ d2) / float(d2 @ d2)))
+        dist = float(np.linalg.norm(a2 + t * d2)) / wrap.radius
+        out.append((dist, int(np.sign(a2[0] * d2[1] - a2[1] * d2[0]))))
+    return out
+
+
+def _elbow_sweep(robot, degrees):
+    q = np.zeros((len(degrees), robot.model.nq))
+    q[:, robot.model.joints[robot.model.getJointId("elbow_flexion_r")].idx_q] = np.radians(degrees)
+    return q
+
+
+@pytest.mark.parametrize("subject", SUBJECTS)
+def test_no_path_passes_the_far_side_outside_the_cylinder(subject):
+    """Over the elbow's range (0-160 deg) the fixed side never has to go "the long way" round:
+    where a triceps' straight line passes the other side of the axis (from 147 deg, its last
+    segment) it cuts the cylinder (nearest point < 0.2 R from the axis), so ours and MuJoCo's
+    side site wrap it on its side either way; no other segment passes the other side."""
+    robot = load_model(_chain("elbow", subject))
+    degrees = np.linspace(0.0, 160.0, 321)
+    q = _elbow_sweep(robot, degrees)
+    other_side = []
+    for spec in robot.metadata.muscles:
+        if not spec.wraps:
+            continue
+        for k in range(len(q)):
+            for s, (dist, travel) in enumerate(_nearest_to_axis(robot, spec, q[k])):
+                if travel != spec.wrap_sense:
+                    other_side.append((spec.name, s, degrees[k], dist))
+    assert {(n, s) for n, s, _, _ in other_side} == {("TRIlong", 3), ("TRIlat", 3), ("TRImed", 3)}
+    assert min(deg for _, _, deg, _ in other_side) == pytest.approx(147.0, abs=1.0)
+    assert max(dist for *_, dist in other_side) < 0.2
+
+
+def test_the_long_way_round_equals_ours():
+    """With the TRI cylinder a tenth as wide, the triceps' last segment passes the other side of
+    it outside (nearest point up to 1.9 R) from 154 deg: ours wraps it the long way round its
+    fixed side, and so does MuJoCo with the side site (its nearest point is then off the side
+    site's half-plane)."""
+    import dataclasses
+
+    chain = _chain("elbow", DEFAULT_SUBJECT)
+    thin = tuple(dataclasses.replace(w, radius=0.1 * w.radius) for w in chain.wraps)
+    robot = load_model(dataclasses.replace(chain, wraps=thin))
+    m, d = _mujoco(robot)
+    q = _elbow_sweep(robot, np.linspace(140.0, 160.0, 41))
+    spec = next(s for s in robot.metadata.muscles if s.name == "TRIlong")
+    segments = [_nearest_to_axis(robot, spec, qk)[3] for qk in q]
+    outside = [k for k, (dist, travel) in enumerate(segments) if dist > 1 and travel != 1]
+    assert len(outside) >= 10 and max(dist for dist, _ in segments) > 1.8
+    ours = _our_paths(robot, q)["TRIlong"]
+    assert ours.wrapped[outside].all()
+    lengths, arms = _mujoco_paths(robot, m, d, q)
+    t = m.tendon("TRIlong").id
+    assert np.abs(lengths[:, t] - ours.length).max() <= TOL
+    assert np.abs(arms[:, t] - ours.moment_arms).max() <= TOL
+
+
+def test_a_side_site_inside_the_cylinder_would_pass_through_it():
+    """Why the side sites lie outside the cylinder (2 R): MuJoCo makes a tendon whose side site
+    is inside the geom pass through it instead of round it (its XML reference), which is not
+    our wrap: the triceps at 120 deg are then far from ours (measured: 0.45 m longer)."""
+    robot = load_model(_chain("elbow", DEFAULT_SUBJECT))
+    text = to_mjcf(robot, muscle_exports(robot.metadata))
+    r = robot.metadata.wraps[0].radius
+    inside = text.replace(f'pos="0.0 {-2 * r!r} 0.0"', f'pos="0.0 {-0.5 * r!r} 0.0"')
+    assert inside.count(f"{-0.5 * r!r}") == 3  # the three triceps' side sites
+    q = _elbow_sweep(robot, [120.0])
+    ours = _our_paths(robot, q)
+    for xml, equal in ((text, True), (inside, False)):
+        m = mujoco.MjModel.from_xml_string(xml)
+        lengths, _ = _mujoco_paths(robot, m, mujoco.MjData(m), q)
+        for name in ("TRIlong", "TRIlat", "TRImed"):
+            diff = lengths[0, m.tendon(name).id] - ours[name].length[0]
+            assert (abs(diff) <= TOL) if equal else (abs(diff) > 1e-2), (name, diff)
+
+
+@pytest.mark.parametrize("kind", ["arm3", "elbow"])
+def test_muscle_actuators_drive_their_tendons_with_our_parameters(kind):
+    """Each muscle actuator's transmission is the tendon of its name; MuJoCo's optimal length
+    L0 = (lr1 - lr0)/(range1 - range0) and slack lr0 - range0 L0 are ours; the compiler keeps
+    the written lengthrange (mode none)."""
+    robot = load_model(_chain(kind, DEFAULT_SUBJECT))
+    m, d = _mujoco(robot)
+    exports = muscle_exports(robot.metadata)
+    assert m.nu == len(exports) == len(robot.metadata.muscles) >= (8 if kind == "elbow" else 1)
+    mujoco.mj_forward(m, d)
+    for name, p in exports.items():
+        a = m.actuator(name).id
+        assert m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_TENDON
+        assert m.actuator_trnid[a, 0] == m.tendon(name).id
+        assert d.actuator_length[a] == d.ten_length[m.tendon(name).id]
+        lr0, lr1 = m.actuator_lengthrange[a]
+        r0, r1 = m.actuator_gainprm[a, :2]
+        assert lr0 == p.tendon_slack_length + 0.75 * p.optimal_fiber_length
+        assert lr1 == p.tendon_slack_length + 1.05 * p.optimal_fiber_length
+        l0 = (lr1 - lr0) / (r1 - r0)
+        assert l0 == pytest.approx(p.optimal_fiber_length, rel=1e-12)
+        assert lr0 - r0 * l0 == pytest.approx(p.tendon_slack_length, rel=1e-12)
+        assert m.actuator_gainprm[a, 2] == p.max_isometric_force
 
 
 # --- bad input -------------------------------------------------------------------------------
@@ -265,3 +446,28 @@ def test_api_refuses_unknown_muscle_parameters():
 
     with pytest.raises(ExportError, match="not muscles"):
         export(_chain("arm", DEFAULT_SUBJECT), "mjcf", {"deltoid": MuscleExport(1.0, 0.1, 0.1)})
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ('via="BRD_P2"', 'via="BRD_P7"', "muscle BRD via point 1: names frame 'BRD_P7'"),
+        ('wraps="TRI" wrap_sense="-1"', 'wraps="ELB" wrap_sense="-1"', "names wrap 'ELB'"),
+        ('frame="TRI_wrap"', 'frame="TRI_axis"', "wrap TRI frame: names frame 'TRI_axis'"),
+        (
+            'wraps="TRI" wrap_sense="-1"',
+            'wraps="TRI TRI" wrap_sense="-1"',
+            "MJCF carries one wrap cylinder per muscle",
+        ),
+    ],
+)
+def test_elbow_muscle_geometry_the_model_lacks_is_refused(tmp_path, old, new, message):
+    """A via point or wrap frame that is not a link, a wrap the model lacks, two wraps on one
+    muscle: one line naming the field, exit 2, nothing written."""
+    urdf = tmp_path / "elbow.urdf"
+    text = to_string(_chain("elbow", DEFAULT_SUBJECT))
+    assert old in text
+    urdf.write_text(text.replace(old, new))
+    out = tmp_path / "elbow.xml"
+    assert_bad_input(run_main(["export", urdf, "--format", "mjcf", "-o", out]), message)
+    assert not out.exists()

@@ -1946,3 +1946,168 @@ CONTROLS = (
         "Pinocchio's forearm and hand load 30 % heavier than the exported ones",
     ),
 )
+
+
+# --- issue 14 / 13: the elbow muscles' exported MJCF paths (via points, wrap) in MuJoCo ------
+#: Elbow angles of the MJCF path comparison [deg]: the URDF's whole range, 1 deg apart.
+ELBOW_MJCF_ANGLES = np.linspace(0.0, 160.0, 161)
+#: Shoulder postures (flexion, abduction) [rad] the elbow is swept at: TRIlong crosses the
+#: shoulder.
+ELBOW_MJCF_SHOULDER = ((0.0, 0.0), (1.0, 0.5))
+#: Subjects of the MJCF path comparison: the default-sized male and the tall measured one.
+ELBOW_MJCF_SUBJECTS: tuple[tuple[Subject, str], ...] = (VERIFY_SUBJECTS[0], VERIFY_SUBJECTS[2])
+
+
+def wider_wrap(factor: float) -> Callable[[Chain], Chain]:
+    """Perturbation: every wrap cylinder of the chain ``factor`` times as wide."""
+
+    def perturb(chain: Chain) -> Chain:
+        wraps = tuple(dataclasses.replace(w, radius=w.radius * factor) for w in chain.wraps)
+        return dataclasses.replace(chain, wraps=wraps)
+
+    return perturb
+
+
+def flip_wrap_side(muscle: str) -> Callable[[Chain], Chain]:
+    """Perturbation: ``muscle`` wraps on the other side of its cylinder."""
+
+    def perturb(chain: Chain) -> Chain:
+        muscles = tuple(
+            dataclasses.replace(m, wrap_sense=-m.wrap_sense) if m.name == muscle else m
+            for m in chain.muscles
+        )
+        return dataclasses.replace(chain, muscles=muscles)
+
+    return perturb
+
+
+def straight_muscles(chain: Chain) -> Chain:
+    """Perturbation: every muscle a straight line from origin to insertion (no via point, no
+    wrap): the path the MJCF export gave MuJoCo before it carried via points and wraps."""
+    muscles = tuple(dataclasses.replace(m, via_frames=(), wraps=()) for m in chain.muscles)
+    return dataclasses.replace(chain, muscles=muscles)
+
+
+def mjcf_elbow_paths_vs_ours(
+    perturb: Perturbation = None,
+    part: str = "length",
+    subjects: Subjects = ELBOW_MJCF_SUBJECTS,
+) -> float:
+    """The elbow chain's exported MJCF in MuJoCo against ``muscle.path.muscle_path`` on our
+    (perhaps perturbed) chain, over :data:`ELBOW_MJCF_ANGLES` at each of
+    :data:`ELBOW_MJCF_SHOULDER`, every muscle, max difference [m]: ``length``, ``ten_length``;
+    ``moment_arm``, ``-ten_J`` (MuJoCo's tendon Jacobian is dl/dq, our moment arm -dl/dq) for
+    every coordinate; ``actuator``, the length of each muscle actuator's transmission
+    (``actuator_length``: the actuator drives the tendon of its muscle)."""
+    import mujoco
+
+    from humanbody.builders.elbow import build_elbow
+    from humanbody.export import to_mjcf
+    from humanbody.muscle.biceps import muscle_exports
+    from humanbody.muscle.path import muscle_path
+
+    worst = 0.0
+    for subject, table in subjects:
+        chain = build_elbow(subject, table=table)
+        robot = load_model(chain)
+        m = mujoco.MjModel.from_xml_string(to_mjcf(robot, muscle_exports(robot.metadata)))
+        d = mujoco.MjData(m)
+        ours_chain = perturb(chain) if perturb is not None else chain
+        ours = load_model(ours_chain)
+        wraps = {w.name: (w.frame, w.radius) for w in ours_chain.wraps}
+        joints = {n: ours.model.joints[ours.model.getJointId(n)] for n in ours.joint_names}
+        q = np.zeros((len(ELBOW_MJCF_ANGLES) * len(ELBOW_MJCF_SHOULDER), ours.model.nq))
+        for k, (flexion, abduction) in enumerate(ELBOW_MJCF_SHOULDER):
+            rows = slice(k * len(ELBOW_MJCF_ANGLES), (k + 1) * len(ELBOW_MJCF_ANGLES))
+            q[rows, joints["shoulder_flexion_r"].idx_q] = flexion
+            q[rows, joints["shoulder_abduction_r"].idx_q] = abduction
+            q[rows, joints["elbow_flexion_r"].idx_q] = np.radians(ELBOW_MJCF_ANGLES)
+        for spec in ours_chain.muscles:
+            frames = (spec.origin_frame, *spec.via_frames, spec.insertion_frame)
+            wrap = (*wraps[spec.wraps[0]], spec.wrap_sense) if spec.wraps else None
+            path = muscle_path(ours, frames, q, wrap=wrap, muscle=spec.name)
+            tendon, actuator = m.tendon(spec.name).id, m.actuator(spec.name).id
+            for k in range(len(q)):
+                for name, j in joints.items():
+                    d.qpos[m.joint(name).qposadr[0]] = q[k, j.idx_q]
+                mujoco.mj_fwdPosition(m, d)
+                if part == "length":
+                    worst = max(worst, abs(d.ten_length[tendon] - path.length[k]))
+                elif part == "actuator":
+                    worst = max(worst, abs(d.actuator_length[actuator] - path.length[k]))
+                else:
+                    jac = d.ten_J.reshape(m.ntendon, m.nv)[tendon]
+                    for name, j in joints.items():
+                        arm = -jac[m.joint(name).dofadr[0]]
+                        worst = max(worst, abs(arm - path.moment_arms[k, j.idx_v]))
+    return worst
+
+
+FAMILIES["muscle_paths_vs_mujoco"] = (
+    "the elbow muscles' paths (via points, wrap cylinder) exported to MJCF against MuJoCo's "
+    "spatial tendons; the perturbation receives the chain our side is computed from"
+)
+
+_MJCF_PATH_SOURCE = (
+    "MuJoCo's cylinder wrap is the same geodesic (tangent lines and a helix, its height shared "
+    "in proportion to the developed length): two float64 evaluations agree to ~1e-16 "
+    "(measured 4e-16 m); bound 1e-9 m, issue 13's export tolerance"
+)
+
+REGISTRY = (
+    *REGISTRY,
+    CrossCheck(
+        "elbow: exported MJCF tendon lengths (via points, wrap) vs muscle.path [m]",
+        "muscle_paths_vs_mujoco",
+        "MuJoCo's ten_length of the exported spatial tendons (sites, the TRI cylinder geom with "
+        "a side site) over 0-160 deg at two shoulder postures",
+        EXPORT_TOL,
+        "m",
+        _MJCF_PATH_SOURCE,
+        lambda p: mjcf_elbow_paths_vs_ours(p, "length"),
+    ),
+    CrossCheck(
+        "elbow: exported MJCF tendon moment arms (-ten_J) vs muscle.path [m]",
+        "muscle_paths_vs_mujoco",
+        "MuJoCo's tendon Jacobian ten_J (dl/dq; ours is -dl/dq) for the shoulder and elbow "
+        "coordinates over the same sweep",
+        EXPORT_TOL,
+        "m",
+        _MJCF_PATH_SOURCE,
+        lambda p: mjcf_elbow_paths_vs_ours(p, "moment_arm"),
+    ),
+    CrossCheck(
+        "elbow: exported MJCF muscle actuators' lengths vs muscle.path [m]",
+        "muscle_paths_vs_mujoco",
+        "MuJoCo's actuator_length of each muscle actuator (its tendon transmission) over the "
+        "same sweep",
+        EXPORT_TOL,
+        "m",
+        _MJCF_PATH_SOURCE,
+        lambda p: mjcf_elbow_paths_vs_ours(p, "actuator"),
+    ),
+)
+
+CONTROLS = (
+    *CONTROLS,
+    NegativeControl(
+        "elbow: exported MJCF tendon lengths (via points, wrap) vs muscle.path [m]",
+        straight_muscles,
+        "ours straight from origin to insertion: the path the MJCF export gave MuJoCo before",
+    ),
+    NegativeControl(
+        "elbow: exported MJCF tendon lengths (via points, wrap) vs muscle.path [m]",
+        wider_wrap(1.01),
+        "our TRI cylinder 1 % wider than the exported one",
+    ),
+    NegativeControl(
+        "elbow: exported MJCF tendon moment arms (-ten_J) vs muscle.path [m]",
+        flip_wrap_side("TRIlong"),
+        "TRIlong wrapping on the other side of our cylinder than of the exported one",
+    ),
+    NegativeControl(
+        "elbow: exported MJCF muscle actuators' lengths vs muscle.path [m]",
+        shift_chain_frame("forearm", 1e-4),
+        "our elbow moved 0.1 mm along the humerus (the forearm's points with it)",
+    ),
+)
