@@ -140,3 +140,59 @@ def test_reserve_carries_what_the_muscles_cannot(tmp_path):
     tid, tmus, tres = rows[:, -3], rows[:, -2], rows[:, -1]
     assert np.abs(tmus + tres - tid).max() <= 1e-6 * np.abs(tid).max()
     assert np.abs(tres).max() > 1.0  # the refused motion needed it
+
+
+# --- build elbow, export it, load it in MuJoCo and OpenSim -----------------------------------
+def test_build_and_export_elbow_load_in_mujoco_and_opensim(tmp_path):
+    """``build elbow`` then ``export --format mjcf`` and ``--format osim``: both engines load
+    the files with the eight muscles (the seven and arm3's biceps brevis), whose lengths at 90
+    deg (the triceps over the TRI cylinder there) are ours: MuJoCo to 1e-9 m, OpenSim to
+    checks.ELBOW_PATH_TOL (its single-wrap tangent points, docs/export.md)."""
+    mujoco = pytest.importorskip("mujoco", reason="MuJoCo is a test dependency")
+    osim = pytest.importorskip("opensim", reason="OpenSim is a test dependency")
+    from humanbody import checks
+    from humanbody.model import load_model
+    from humanbody.muscle.path import muscle_path
+
+    urdf, xml, osim_path = tmp_path / "elbow.urdf", tmp_path / "elbow.xml", tmp_path / "elbow.osim"
+    status, _, err = run_main(["build", "elbow", "--height", "1.8", "--mass", "80", "-o", urdf])
+    assert status == 0, err
+    for fmt, out in (("mjcf", xml), ("osim", osim_path)):
+        status, _, err = run_main(["export", urdf, "--format", fmt, "-o", out])
+        assert status == 0, err
+    robot = load_model(urdf)
+    elbow = robot.model.joints[robot.model.getJointId("elbow_flexion_r")]
+    q = np.zeros((1, robot.model.nq))
+    q[0, elbow.idx_q] = np.radians(90.0)
+    wraps = {w.name: (w.frame, w.radius) for w in robot.metadata.wraps}
+    ours = {}
+    for spec in robot.metadata.muscles:
+        frames = (spec.origin_frame, *spec.via_frames, spec.insertion_frame)
+        wrap = (*wraps[spec.wraps[0]], spec.wrap_sense) if spec.wraps else None
+        ours[spec.name] = muscle_path(robot, frames, q, wrap=wrap, muscle=spec.name)
+    assert set(NAMES) < set(ours) and len(ours) == 8
+    assert all(ours[n].wrapped[0] for n in ("TRIlong", "TRIlat", "TRImed"))
+
+    m = mujoco.MjModel.from_xml_path(str(xml))
+    d = mujoco.MjData(m)
+    assert m.nu == m.ntendon == len(ours)
+    d.qpos[m.joint("elbow_flexion_r").qposadr[0]] = q[0, elbow.idx_q]
+    mujoco.mj_forward(m, d)
+    for name, path in ours.items():
+        assert abs(d.actuator_length[m.actuator(name).id] - path.length[0]) <= 1e-9, name
+
+    model = osim.Model(str(osim_path))
+    state = model.initSystem()
+    assert model.getMuscles().getSize() == len(ours)
+    model.getCoordinateSet().get("elbow_flexion_r").setValue(state, q[0, elbow.idx_q])
+    model.realizePosition(state)
+    for name, path in ours.items():
+        length = model.getMuscles().get(name).getLength(state)
+        assert abs(length - path.length[0]) <= checks.ELBOW_PATH_TOL, name
+
+
+def test_elbow_is_built_for_the_right_side_only(tmp_path):
+    out = tmp_path / "elbow.urdf"
+    args = ["build", "elbow", "--height", "1.8", "--mass", "80", "--side", "left", "-o", out]
+    assert_bad_input(run_main(args), "side='left' not accepted: expected right")
+    assert not out.exists()

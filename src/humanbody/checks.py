@@ -13,7 +13,8 @@ perturbation receives depends on the family (see :data:`FAMILIES`):
 * the Pinocchio model under test (a :class:`~humanbody.model.RobotModel`, returned modified),
   for every kinematics and dynamics family: the reference side never sees it;
 * the thesis's matrix functions (a mapping like :data:`humanbody.thesis.matrices.CHAINS`);
-* the chain the finite-element arm is built from (a :class:`~humanbody.body.Chain`).
+* the chain the finite-element arm is built from (a :class:`~humanbody.body.Chain`), and the
+  chain our side of the MJCF muscle paths is computed from (``muscle_paths_vs_mujoco``).
 """
 
 from __future__ import annotations

@@ -977,7 +977,7 @@ def _parser() -> argparse.ArgumentParser:
         "--side",
         choices=["right", "left"],
         help="arm, arm3, leg: the side (default right; left is the mirror image); joint names "
-        "end in _r or _l",
+        "end in _r or _l; elbow: right only (its muscles' points are a right arm's)",
     )
     b.add_argument(
         "--floating-base",

@@ -44,6 +44,7 @@ LENGTH_NAMES: dict[str, tuple[str, ...]] = {
     "arm": ("humerus", "ulna", "hand"),
     "arm3": ("humerus", "insertion", "ulna", "hand"),
     "body": ("trunk", "neck", "head", "humerus", "ulna", "hand", "femur", "tibia", "foot"),
+    "elbow": ("humerus", "insertion", "ulna", "hand"),
     "leg": ("femur", "tibia", "foot"),
     "spine": ("trunk", "neck", "head"),
 }

@@ -45,6 +45,7 @@ __all__ = [
     "build_arm",
     "build_arm3",
     "build_body",
+    "build_elbow",
     "build_leg",
     "build_spine",
 ]
