@@ -376,6 +376,7 @@ def total_mass_vs_subject(
     segs = {
         "arm": ("upper_arm", "forearm", "hand"),
         "arm3": ("upper_arm", "forearm", "hand"),
+        "elbow": ("upper_arm", "forearm", "hand"),
         "leg": ("thigh", "shank", "foot"),
         "spine": ("trunk", "head"),
         "body": (),
