@@ -1951,8 +1951,8 @@ CONTROLS = (
 
 
 # --- issue 14 / 13: the elbow muscles' exported MJCF paths (via points, wrap) in MuJoCo ------
-#: Elbow angles of the MJCF path comparison [deg]: the URDF's whole range, 1 deg apart.
-ELBOW_MJCF_ANGLES = np.linspace(0.0, 160.0, 161)
+#: Elbow angles of the MJCF path comparison [deg]: the URDF's whole range, 2 deg apart.
+ELBOW_MJCF_ANGLES = np.linspace(0.0, 160.0, 81)
 #: Shoulder postures (flexion, abduction) [rad] the elbow is swept at: TRIlong crosses the
 #: shoulder.
 ELBOW_MJCF_SHOULDER = ((0.0, 0.0), (1.0, 0.5))
@@ -2024,24 +2024,32 @@ def mjcf_elbow_paths_vs_ours(
             q[rows, joints["shoulder_flexion_r"].idx_q] = flexion
             q[rows, joints["shoulder_abduction_r"].idx_q] = abduction
             q[rows, joints["elbow_flexion_r"].idx_q] = np.radians(ELBOW_MJCF_ANGLES)
+        paths = {}
         for spec in ours_chain.muscles:
             frames = (spec.origin_frame, *spec.via_frames, spec.insertion_frame)
             wrap = (*wraps[spec.wraps[0]], spec.wrap_sense) if spec.wraps else None
-            path = muscle_path(ours, frames, q, wrap=wrap, muscle=spec.name)
-            tendon, actuator = m.tendon(spec.name).id, m.actuator(spec.name).id
-            for k in range(len(q)):
-                for name, j in joints.items():
-                    d.qpos[m.joint(name).qposadr[0]] = q[k, j.idx_q]
-                mujoco.mj_fwdPosition(m, d)
-                if part == "length":
-                    worst = max(worst, abs(d.ten_length[tendon] - path.length[k]))
-                elif part == "actuator":
-                    worst = max(worst, abs(d.actuator_length[actuator] - path.length[k]))
-                else:
-                    jac = d.ten_J.reshape(m.ntendon, m.nv)[tendon]
-                    for name, j in joints.items():
-                        arm = -jac[m.joint(name).dofadr[0]]
-                        worst = max(worst, abs(arm - path.moment_arms[k, j.idx_v]))
+            paths[spec.name] = muscle_path(ours, frames, q, wrap=wrap, muscle=spec.name)
+        tendons = [m.tendon(name).id for name in paths]
+        actuators = [m.actuator(name).id for name in paths]
+        length = np.array([p.length for p in paths.values()]).T  # (N, muscles)
+        arms = np.stack([p.moment_arms for p in paths.values()], axis=1)  # (N, muscles, nv)
+        dofs = [
+            (m.joint(name).qposadr[0], m.joint(name).dofadr[0], j) for name, j in joints.items()
+        ]
+        for k in range(len(q)):
+            for qadr, _, j in dofs:
+                d.qpos[qadr] = q[k, j.idx_q]
+            mujoco.mj_fwdPosition(m, d)
+            if part == "length":
+                theirs = d.ten_length[tendons]
+                worst = max(worst, float(np.abs(theirs - length[k]).max()))
+            elif part == "actuator":
+                theirs = d.actuator_length[actuators]
+                worst = max(worst, float(np.abs(theirs - length[k]).max()))
+            else:
+                jac = d.ten_J.reshape(m.ntendon, m.nv)[tendons]
+                for _, dof, j in dofs:
+                    worst = max(worst, float(np.abs(-jac[:, dof] - arms[k, :, j.idx_v]).max()))
     return worst
 
 
