@@ -8,9 +8,19 @@ hand-written matrices.
 from __future__ import annotations
 
 import importlib
+import os
 from typing import TYPE_CHECKING, Any
 
 from humanbody._version import __version__
+
+# GNU OpenMP (the runtime of Pinocchio's rneaInParallel) makes a waiting thread spin for about
+# 3 ms before it sleeps. On a machine busy with other processes the spinning thread takes the CPU
+# its partner needs, and a cohort's hundreds of short parallel calls run 10-30x slower. The
+# runtime reads its wait policy once, when it is loaded with pinocchio, so it is chosen here,
+# before any humanbody module imports pinocchio, and only if the environment has not: a user's
+# OMP_WAIT_POLICY or GOMP_SPINCOUNT wins (docs/spine-dynamics.md, "Speed").
+if "OMP_WAIT_POLICY" not in os.environ and "GOMP_SPINCOUNT" not in os.environ:
+    os.environ["OMP_WAIT_POLICY"] = "PASSIVE"
 
 #: Public name -> (module, attribute). Imported on first use, so that ``import humanbody``
 #: and ``humanbody --version`` load neither scipy, scikit-learn nor matplotlib.

@@ -82,23 +82,58 @@ def analyse_spine(chain: Chain, motion: Motion, *, threads: int | None = None) -
     return SpineResult(motion, tau_rnea, tau_spring, tau, forces)
 
 
+#: Subjects per Pinocchio model in ``analyse_cohort``: the model is a forest of this many
+#: copies of the spine chain, each hanging from the universe, so one ``rneaInParallel`` call
+#: runs them all. Pinocchio's ``Data`` allocates tensors of nv^3 entries (nv = 3 x this), which
+#: bounds it: 8 subjects take 1 ms to allocate, 64 take 0.5 s.
+FOREST_SUBJECTS = 8
+#: Subjects whose springs and forces are computed together, right after their RNEA, while their
+#: torques are still in the cache (a multiple of ``FOREST_SUBJECTS``).
+CHUNK_SUBJECTS = 64
+
+
 def _spine_parameters(chain: Chain, names: list[str]) -> list[tuple[object, object]]:
     """(placement, inertia) per joint of ``names``, in Pinocchio types, from ``chain``."""
     import pinocchio as pin
 
     joints = {j.name: j for j in chain.joints}
     links = {link.name: link for link in chain.links}
+    eye = np.eye(3)
     out = []
     for name in names:
         joint = joints[name]
         ine = links[joint.child].inertial
         out.append(
             (
-                pin.SE3(np.eye(3), np.array(joint.xyz)),
+                pin.SE3(eye, np.array(joint.xyz)),
                 pin.Inertia(ine.mass, np.array(ine.com), ine.tensor),
             )
         )
     return out
+
+
+def _forest(template: object, copies: int) -> object:
+    """A Pinocchio model of ``copies`` independent copies of ``template``'s joints and bodies,
+    each tree hanging from the universe: copy ``b``'s joint ``j`` is ``b * (njoints - 1) + j``.
+
+    RNEA on it computes each copy exactly as on ``template`` alone: a joint's recursion only
+    reads its own ancestors (``tests/test_spine_dynamics.py`` checks it changes no number).
+    """
+    import pinocchio as pin
+
+    forest = pin.Model()
+    forest.gravity = template.gravity
+    for b in range(copies):
+        ids = {0: 0}
+        for j in range(1, template.njoints):
+            ids[j] = forest.addJoint(
+                ids[template.parents[j]],
+                template.joints[j],
+                template.jointPlacements[j],
+                f"{b}/{template.names[j]}",
+            )
+            forest.appendBodyToJoint(ids[j], template.inertias[j], pin.SE3.Identity())
+    return forest
 
 
 def analyse_cohort(
@@ -111,9 +146,15 @@ def analyse_cohort(
 ) -> list[SpineResult]:
     """``analyse_spine`` for many subjects along one motion, batched.
 
-    One Pinocchio model pool is reused: each subject's placements and inertias are written into
-    it and ``rneaInParallel`` runs all frames; springs and forces run for all subjects at once in
-    the vectorised planar geometry. No Python loop runs per frame.
+    RNEA runs in Pinocchio on a forest of ``FOREST_SUBJECTS`` subjects (``_forest``): each
+    subject's placements and inertias are written into its copy of the chain and one
+    ``rneaInParallel`` call runs all frames of all of them, so the cohort takes a few hundred
+    calls, not one per subject. Springs and forces run in the vectorised planar geometry, a chunk
+    of subjects at a time. No Python loop runs per frame.
+
+    The calls are short: on a machine busy with other work, OpenMP threads that spin while they
+    wait for each other take the CPU their partner needs. ``import humanbody`` therefore sets
+    ``OMP_WAIT_POLICY=PASSIVE`` unless the environment chooses (docs/spine-dynamics.md, "Speed").
     """
     import os
 
@@ -123,28 +164,49 @@ def analyse_cohort(
     q, v, a = motion.q[:, idx], motion.v[:, idx], motion.a[:, idx]
     threads = threads or os.cpu_count() or 1
     template = load_model(chains[0]).model
-    pool = pin.ModelPool(template, threads)
-    qc, vc, ac = (np.ascontiguousarray(x.T) for x in (q, v, a))
-    tau_rnea = np.empty((len(chains), len(q), 3))
     names = list(template.names)[1:]
-    # Each subject's placements and inertias are written into the pool's models in place: one
-    # parsed URDF serves the cohort (tests/test_spine_dynamics.py checks it changes no number).
+    nj, n, count = len(names), len(q), len(chains)
+    size = min(FOREST_SUBJECTS, count)
+    pool = pin.ModelPool(_forest(template, size), threads)
     models = [pool.getModel(k) for k in range(pool.size())]
+    # Every copy runs the same motion: (size * nj, frames), column-major as Pinocchio reads it.
+    qf, vf, af = (np.asfortranarray(np.tile(x.T, (size, 1))) for x in (q, v, a))
+    planar = PlanarChain.from_spines(chains)
+    chunk = max(size, CHUNK_SUBJECTS // size * size)
     from tqdm import tqdm
 
-    bar = tqdm(chains, desc=desc, unit="subject", disable=not progress, leave=False)
-    for s, chain in enumerate(bar):
-        params = _spine_parameters(chain, names)
-        for model in models:
-            for jid, (placement, inertia) in enumerate(params, start=1):
-                model.jointPlacements[jid] = placement
-                model.inertias[jid] = inertia
-        tau_rnea[s] = np.asarray(pin.rneaInParallel(threads, pool, qc, vc, ac)).reshape(3, -1).T
-    planar = PlanarChain.stack([PlanarChain.from_spine(c) for c in chains])
-    tau_spring = -planar.spring_gradient(q)
-    tau = tau_rnea - tau_spring
-    forces = planar.disturbing_forces(q, tau)
-    return [
-        SpineResult(motion, tau_rnea[s], tau_spring[s], tau[s], forces[s])
-        for s in range(len(chains))
-    ]
+    bar = tqdm(total=count, desc=desc, unit="subject", disable=not progress, leave=False)
+    results: list[SpineResult] = []
+    for start in range(0, count, chunk):
+        group = chains[start : start + chunk]
+        blocks = -(-len(group) // size)
+        # (frames, subjects, joints): Pinocchio writes each block's (joints, frames) torques
+        # straight into its columns; a short last block leaves its spare columns unused.
+        tau_rnea = np.empty((n, blocks * size, nj))
+        for k in range(blocks):
+            params = [_spine_parameters(c, names) for c in group[k * size : (k + 1) * size]]
+            for model in models:
+                placements, inertias = model.jointPlacements, model.inertias
+                for b, rows in enumerate(params):
+                    for jid, (placement, inertia) in enumerate(rows, start=1 + b * nj):
+                        placements[jid] = placement
+                        inertias[jid] = inertia
+            out = tau_rnea[:, k * size : (k + 1) * size].reshape(n, size * nj).T
+            pin.rneaInParallel(threads, pool, qf, vf, af, out)
+        tau_rnea = tau_rnea[:, : len(group)].transpose(1, 0, 2)  # (subjects, frames, joints)
+        part = PlanarChain(
+            **{f: getattr(planar, f)[start : start + chunk] for f in _PLANAR_FIELDS}, g=planar.g
+        )
+        tau_spring = -part.spring_gradient(q)
+        tau = tau_rnea - tau_spring
+        forces = part.disturbing_forces(q, tau)
+        results.extend(
+            SpineResult(motion, tau_rnea[s], tau_spring[s], tau[s], forces[s])
+            for s in range(len(group))
+        )
+        bar.update(len(group))
+    bar.close()
+    return results
+
+
+_PLANAR_FIELDS = ("masses", "coms", "lengths", "inertias", "stiffness", "spring_heights")

@@ -69,19 +69,13 @@ class PlanarChain:
     @classmethod
     def from_spine(cls, chain: Chain, g: float = STANDARD_GRAVITY) -> PlanarChain:
         """Parameters of a built ``spine`` chain, read from its links and springs."""
-        links = {link.name: link for link in chain.links}
-        names = ("trunk", "neck", "head")
-        ine = [links[n].inertial for n in names]
-        springs = {s.link: s for s in chain.springs}
-        return cls(
-            masses=np.array([i.mass for i in ine]),
-            coms=np.array([i.com[2] for i in ine]),
-            lengths=np.array([chain.length(n) for n in names]),
-            inertias=np.array([i.inertia[3] for i in ine]),  # iyy: the sagittal rotation axis y
-            stiffness=np.array([springs[n].stiffness * springs[n].count for n in names]),
-            spring_heights=np.array([springs[n].height for n in names]),
-            g=g,
-        )
+        return cls(*np.array(_spine_fields(chain)), g=g)
+
+    @classmethod
+    def from_spines(cls, chains: list[Chain], g: float = STANDARD_GRAVITY) -> PlanarChain:
+        """``stack([from_spine(c) for c in chains])`` in one pass: shape (S, 1, n)."""
+        fields = np.array([_spine_fields(c) for c in chains])  # (S, 6, n)
+        return cls(*(fields[:, None, k, :] for k in range(fields.shape[1])), g=g)
 
     @classmethod
     def stack(cls, chains: list[PlanarChain]) -> PlanarChain:
@@ -138,14 +132,28 @@ class PlanarChain:
         return np.einsum("...ij,...j->...i", S, np.sin(q @ self.T.T))
 
     def spring_gradient(self, q: Array) -> Array:
-        """(..., n) dV_s/dq [N m]; the springs' torque on the joints is its negative."""
+        """(..., n) dV_s/dq [N m]; the springs' torque on the joints is its negative.
+
+        dV_s/dphi_j = cos(phi_j) sum_k Q_jk sin(phi_k) with Q = S^T diag(K) S: bilinear in the
+        products cos(phi_j) sin(phi_k), so each parameter set's gradient along all frames is one
+        (frames, n^2) x (n^2, n) matrix product.
+        """
         if not np.any(self.stiffness):
             shape = np.broadcast_shapes(np.shape(q), np.shape(self.stiffness))
             return np.zeros(shape)
+        n = self.n
         S = self._distances(self.spring_heights)
-        x = self.spring_displacements(q)
-        grad_phi = np.einsum("...i,...ij->...j", self.stiffness * x, S) * np.cos(q @ self.T.T)
-        return grad_phi @ self.T
+        Q = np.einsum("...ij,...i,...ik->...jk", S, self.stiffness, S)
+        coef = np.einsum("jm,...jk->...jkm", self.T, Q)  # dV/dq_m = sum_jk coef_jkm c_j s_k
+        coef = coef.reshape(*coef.shape[:-3], n * n, n)
+        phi = q @ self.T.T
+        basis = np.cos(phi)[..., :, None] * np.sin(phi)[..., None, :]
+        basis = basis.reshape(*basis.shape[:-2], n * n)
+        if coef.ndim == 2:  # one parameter set
+            return basis @ coef
+        if basis.ndim == 2 and coef.shape[-3] == 1:  # stacked (S, 1, n) sets, frames (N, n)
+            return basis @ coef[..., 0, :, :]
+        return (basis[..., None, :] @ coef)[..., 0, :]
 
     def spring_energy(self, q: Array) -> Array:
         """(...) potential energy of the springs [J]."""
@@ -164,14 +172,23 @@ class PlanarChain:
         z = np.einsum("...ij,...j->...i", D, np.cos(phi))
         return np.stack([x, z], axis=-1)
 
+    def _leading_shape(self, q: Array) -> tuple[int, ...]:
+        """Leading axes of the results: the parameters' broadcast against ``q``'s."""
+        return np.broadcast_shapes(np.shape(q)[:-1], np.shape(self.masses)[:-1])
+
     def _force_map_entries(self, q: Array) -> dict[tuple[int, int], Array]:
-        """Upper-triangular entries A[r, i] = sum_{r <= j <= i} D_ij cos(phi_i - phi_j)."""
+        """Upper-triangular entries A[r, i] = sum_{r <= j <= i} D_ij cos(phi_i - phi_j).
+
+        The diagonal is D_ii (cos 0 = 1): constant along the motion, it keeps the parameters'
+        shape instead of being broadcast over the frames.
+        """
         phi = q @ self.T.T
         D = self.D
         entries = {}
         for i in range(self.n):
-            acc = 0.0
-            for r in range(i, -1, -1):  # accumulate j = r .. i from the diagonal outwards
+            acc = D[..., i, i]
+            entries[(i, i)] = acc
+            for r in range(i - 1, -1, -1):  # accumulate j = r .. i from the diagonal outwards
                 acc = acc + D[..., i, r] * np.cos(phi[..., i] - phi[..., r])
                 entries[(r, i)] = acc
         return entries
@@ -184,8 +201,7 @@ class PlanarChain:
         link i acts on joints 1 .. i only.
         """
         entries = self._force_map_entries(q)
-        shape = np.broadcast_shapes(*(np.shape(e) for e in entries.values()))
-        A = np.zeros((*shape, self.n, self.n))
+        A = np.zeros((*self._leading_shape(q), self.n, self.n))
         for (r, i), value in entries.items():
             A[..., r, i] = value
         return A
@@ -194,18 +210,37 @@ class PlanarChain:
         """(..., n) forces [N] at the centres of mass, perpendicular to the links, giving tau.
 
         Back substitution on the upper-triangular force map (its diagonal entries are the
-        a_i > 0, so it is always solvable).
+        a_i > 0, so it is always solvable), row n-1 first, with one temporary per row.
         """
         A = self._force_map_entries(q)
-        shape = np.broadcast_shapes(np.shape(tau), (*np.shape(A[(0, 0)]), self.n))
+        shape = np.broadcast_shapes(np.shape(tau), (*self._leading_shape(q), self.n))
         tau = np.broadcast_to(tau, shape)
-        F = np.zeros(shape)
+        F = np.empty(shape)
         for r in range(self.n - 1, -1, -1):
-            rest = sum(
-                (A[(r, i)] * F[..., i] for i in range(r + 1, self.n)), start=np.zeros(shape[:-1])
-            )
-            F[..., r] = (tau[..., r] - rest) / A[(r, r)]
+            rest = None  # sum_{i > r} A[r, i] F_i, accumulated in place
+            for i in range(r + 1, self.n):
+                term = np.asarray(A[(r, i)] * F[..., i])
+                rest = term if rest is None else np.add(rest, term, out=rest)
+            rhs = tau[..., r] if rest is None else np.subtract(tau[..., r], rest, out=rest)
+            np.divide(rhs, A[(r, r)], out=F[..., r])
         return F
+
+
+def _spine_fields(chain: Chain) -> list[list[float]]:
+    """The six parameter rows (``PlanarChain``'s field order) of a built spine chain."""
+    links = {link.name: link for link in chain.links}
+    names = ("trunk", "neck", "head")
+    ine = [links[n].inertial for n in names]
+    springs = {s.link: s for s in chain.springs}
+    lengths = dict(chain.lengths)
+    return [
+        [i.mass for i in ine],
+        [i.com[2] for i in ine],
+        [lengths[n] for n in names],
+        [i.inertia[3] for i in ine],  # iyy: the sagittal rotation axis y
+        [springs[n].stiffness * springs[n].count for n in names],
+        [springs[n].height for n in names],
+    ]
 
 
 def thesis_parameters(chain: Chain, g: float = STANDARD_GRAVITY) -> ThesisSpineParameters:
