@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib
 import os
+import sys
 from typing import TYPE_CHECKING, Any
 
 from humanbody._version import __version__
@@ -18,8 +19,9 @@ from humanbody._version import __version__
 # its partner needs, and a cohort's hundreds of short parallel calls run 10-30x slower. The
 # runtime reads its wait policy once, when it is loaded with pinocchio, so it is chosen here,
 # before any humanbody module imports pinocchio, and only if the environment has not: a user's
-# OMP_WAIT_POLICY or GOMP_SPINCOUNT wins (docs/spine-dynamics.md, "Speed").
-if "OMP_WAIT_POLICY" not in os.environ and "GOMP_SPINCOUNT" not in os.environ:
+# OMP_WAIT_POLICY or GOMP_SPINCOUNT wins, and if pinocchio is already loaded it is too late
+# (the variable then stays unset, so that it tells the truth; docs/spine-dynamics.md, "Speed").
+if not {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"} & os.environ.keys() and "pinocchio" not in sys.modules:
     os.environ["OMP_WAIT_POLICY"] = "PASSIVE"
 
 #: Public name -> (module, attribute). Imported on first use, so that ``import humanbody``

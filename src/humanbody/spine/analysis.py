@@ -92,24 +92,47 @@ FOREST_SUBJECTS = 8
 CHUNK_SUBJECTS = 64
 
 
-def _spine_parameters(chain: Chain, names: list[str]) -> list[tuple[object, object]]:
-    """(placement, inertia) per joint of ``names``, in Pinocchio types, from ``chain``."""
-    import pinocchio as pin
-
-    joints = {j.name: j for j in chain.joints}
-    links = {link.name: link for link in chain.links}
-    eye = np.eye(3)
-    out = []
-    for name in names:
-        joint = joints[name]
-        ine = links[joint.child].inertial
-        out.append(
-            (
-                pin.SE3(eye, np.array(joint.xyz)),
-                pin.Inertia(ine.mass, np.array(ine.com), ine.tensor),
-            )
-        )
-    return out
+def _cohort_parameters(chains: list[Chain], names: list[str]) -> tuple[Array, Array]:
+    """Each subject's joint placements and body inertias for joints ``names``, as Pinocchio
+    reads them in bulk: (S, nj, 7) xyz + unit quaternion (rotation identity, as the spine's
+    joints have no rpy) and (S, nj, 10) dynamic parameters [m, m c, I about the joint origin:
+    xx, xy, yy, xz, yz, zz], computed for the whole cohort at once in numpy.
+    """
+    xyz, mass, com, inertia = [], [], [], []
+    for chain in chains:
+        joints = {j.name: j for j in chain.joints}
+        links = {link.name: link for link in chain.links}
+        for name in names:
+            joint = joints[name]
+            ine = links[joint.child].inertial
+            xyz.append(joint.xyz)
+            mass.append(ine.mass)
+            com.append(ine.com)
+            inertia.append(ine.inertia)
+    shape = (len(chains), len(names))
+    placements = np.zeros((*shape, 7))
+    placements[..., :3] = np.reshape(xyz, (*shape, 3))
+    placements[..., 6] = 1.0
+    m = np.reshape(mass, shape)
+    cx, cy, cz = np.moveaxis(np.reshape(com, (*shape, 3)), -1, 0)
+    ixx, ixy, ixz, iyy, iyz, izz = np.moveaxis(np.reshape(inertia, (*shape, 6)), -1, 0)
+    # Parallel axes: I_origin = I_com + m (|c|^2 1 - c c^T).
+    dynamic = np.stack(
+        [
+            m,
+            m * cx,
+            m * cy,
+            m * cz,
+            ixx + m * (cy * cy + cz * cz),
+            ixy - m * cx * cy,
+            iyy + m * (cx * cx + cz * cz),
+            ixz - m * cx * cz,
+            iyz - m * cy * cz,
+            izz + m * (cx * cx + cy * cy),
+        ],
+        axis=-1,
+    )
+    return placements, dynamic
 
 
 def _forest(template: object, copies: int) -> object:
@@ -150,7 +173,9 @@ def analyse_cohort(
     subject's placements and inertias are written into its copy of the chain and one
     ``rneaInParallel`` call runs all frames of all of them, so the cohort takes a few hundred
     calls, not one per subject. Springs and forces run in the vectorised planar geometry, a chunk
-    of subjects at a time. No Python loop runs per frame.
+    of subjects at a time, into arrays allocated once for the cohort. No Python loop runs per
+    frame. The results' arrays are read-only views of those; without springs (all stiffness
+    zero) ``tau`` is ``tau_rnea`` itself.
 
     The calls are short: on a machine busy with other work, OpenMP threads that spin while they
     wait for each other take the CPU their partner needs. ``import humanbody`` therefore sets
@@ -168,45 +193,64 @@ def analyse_cohort(
     nj, n, count = len(names), len(q), len(chains)
     size = min(FOREST_SUBJECTS, count)
     pool = pin.ModelPool(_forest(template, size), threads)
-    models = [pool.getModel(k) for k in range(pool.size())]
+    pool_models, first_model = pool.getModels(), pool.getModel(0)
+    placements, inertias = first_model.jointPlacements, first_model.inertias
+    poses, dynamic = _cohort_parameters(chains, names)
+    # Rows per (subject, joint); a short last block keeps its spare copies' previous subjects.
+    pose_rows, dynamic_rows = list(poses.reshape(-1, 7)), list(dynamic.reshape(-1, 10))
     # Every copy runs the same motion: (size * nj, frames), column-major as Pinocchio reads it.
     qf, vf, af = (np.asfortranarray(np.tile(x.T, (size, 1))) for x in (q, v, a))
     planar = PlanarChain.from_spines(chains)
+    springs = bool(np.any(planar.stiffness))
     chunk = max(size, CHUNK_SUBJECTS // size * size)
+    # Pinocchio writes each block's (joints, frames) torques straight into the columns of one
+    # chunk's (frames, subjects, joints) scratch array.
+    scratch = np.empty((n, chunk, nj))
+    # The results live joint-major, (joints, subjects, frames), so that each joint's values of a
+    # chunk are one contiguous block for the element-wise springs and forces; ``views`` show
+    # them as (subjects, frames, joints).
+    tau_rnea = np.empty((nj, count, n))
+    tau_spring = np.empty((nj, count, n)) if springs else np.zeros((nj, count, n))
+    tau = np.empty((nj, count, n)) if springs else tau_rnea
+    forces = np.empty((nj, count, n))
+    views = [x.transpose(1, 2, 0) for x in (tau_rnea, tau_spring, tau, forces)]
+    v_rnea, v_spring, v_tau, v_forces = views
     from tqdm import tqdm
 
     bar = tqdm(total=count, desc=desc, unit="subject", disable=not progress, leave=False)
-    results: list[SpineResult] = []
     for start in range(0, count, chunk):
-        group = chains[start : start + chunk]
-        blocks = -(-len(group) // size)
-        # (frames, subjects, joints): Pinocchio writes each block's (joints, frames) torques
-        # straight into its columns; a short last block leaves its spare columns unused.
-        tau_rnea = np.empty((n, blocks * size, nj))
-        for k in range(blocks):
-            params = [_spine_parameters(c, names) for c in group[k * size : (k + 1) * size]]
-            for model in models:
-                placements, inertias = model.jointPlacements, model.inertias
-                for b, rows in enumerate(params):
-                    for jid, (placement, inertia) in enumerate(rows, start=1 + b * nj):
-                        placements[jid] = placement
-                        inertias[jid] = inertia
-            out = tau_rnea[:, k * size : (k + 1) * size].reshape(n, size * nj).T
+        stop = min(start + chunk, count)
+        for first in range(start, stop, size):
+            # This block's subjects into the first model, copied (in C++) to the others.
+            jid = 1
+            for pose, dyn in zip(
+                pose_rows[first * nj : (first + size) * nj],
+                dynamic_rows[first * nj : (first + size) * nj],
+                strict=True,
+            ):
+                placements[jid] = pin.XYZQUATToSE3(pose)
+                inertias[jid] = pin.Inertia.FromDynamicParameters(dyn)
+                jid += 1
+            for k in range(1, len(pool_models)):
+                pool_models[k] = first_model
+            column = first - start
+            out = scratch[:, column : column + size].reshape(n, size * nj).T
             pin.rneaInParallel(threads, pool, qf, vf, af, out)
-        tau_rnea = tau_rnea[:, : len(group)].transpose(1, 0, 2)  # (subjects, frames, joints)
+        np.copyto(tau_rnea[:, start:stop], scratch[:, : stop - start].transpose(2, 1, 0))
         part = PlanarChain(
-            **{f: getattr(planar, f)[start : start + chunk] for f in _PLANAR_FIELDS}, g=planar.g
+            **{f: getattr(planar, f)[start:stop] for f in _PLANAR_FIELDS}, g=planar.g
         )
-        tau_spring = -part.spring_gradient(q)
-        tau = tau_rnea - tau_spring
-        forces = part.disturbing_forces(q, tau)
-        results.extend(
-            SpineResult(motion, tau_rnea[s], tau_spring[s], tau[s], forces[s])
-            for s in range(len(group))
-        )
-        bar.update(len(group))
+        if springs:
+            np.negative(part.spring_gradient(q), out=v_spring[start:stop])
+            np.subtract(v_rnea[start:stop], v_spring[start:stop], out=v_tau[start:stop])
+        part.disturbing_forces(q, v_tau[start:stop], out=v_forces[start:stop])
+        bar.update(stop - start)
     bar.close()
-    return results
+    for array in views:
+        array.flags.writeable = False
+    return [
+        SpineResult(motion, v_rnea[s], v_spring[s], v_tau[s], v_forces[s]) for s in range(count)
+    ]
 
 
 _PLANAR_FIELDS = ("masses", "coms", "lengths", "inertias", "stiffness", "spring_heights")

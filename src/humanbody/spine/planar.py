@@ -206,16 +206,17 @@ class PlanarChain:
             A[..., r, i] = value
         return A
 
-    def disturbing_forces(self, q: Array, tau: Array) -> Array:
+    def disturbing_forces(self, q: Array, tau: Array, *, out: Array | None = None) -> Array:
         """(..., n) forces [N] at the centres of mass, perpendicular to the links, giving tau.
 
         Back substitution on the upper-triangular force map (its diagonal entries are the
-        a_i > 0, so it is always solvable), row n-1 first, with one temporary per row.
+        a_i > 0, so it is always solvable), row n-1 first, with one temporary per row. ``out``,
+        if given, receives the forces (it must not overlap ``tau``).
         """
         A = self._force_map_entries(q)
         shape = np.broadcast_shapes(np.shape(tau), (*self._leading_shape(q), self.n))
         tau = np.broadcast_to(tau, shape)
-        F = np.empty(shape)
+        F = np.empty(shape) if out is None else out
         for r in range(self.n - 1, -1, -1):
             rest = None  # sum_{i > r} A[r, i] F_i, accumulated in place
             for i in range(r + 1, self.n):
