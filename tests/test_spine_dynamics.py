@@ -7,7 +7,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from humanbody import build_spine, load_model
+from humanbody import Sex, Subject, build_spine, load_model
+from humanbody.spine import analysis
 from humanbody.spine.analysis import SPINE_JOINTS, analyse_cohort, analyse_spine, spine_motion
 from tests.subjects import ALL
 
@@ -23,6 +24,42 @@ def test_batched_analysis_equals_per_subject_analysis():
             np.testing.assert_allclose(
                 getattr(res, name), getattr(ref, name), rtol=1e-12, atol=1e-9
             )
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_forest_blocks_and_chunks_equal_per_subject_analysis(monkeypatch, threads):
+    """21 subjects in chunks of 16: forests of 8 (the second chunk's one block is short, its
+    spare copies still hold earlier subjects), split between ``threads`` for the forces. Every
+    subject equals its own URDF's analysis, and the results are read-only."""
+    monkeypatch.setattr(analysis, "CHUNK_SUBJECTS", 16)
+    assert analysis.FOREST_SUBJECTS == 8
+    chains = [
+        build_spine(
+            Subject(1.5 + 0.02 * i, 50.0 + 2.5 * i, Sex.MALE if i % 2 else Sex.FEMALE),
+            stiffness=(100.0 + 10 * i, 50.0, 10.0 + i),
+        )
+        for i in range(21)
+    ]
+    motion = spine_motion((30.0, 20.0, 40.0), duration=0.2)
+    batched = analyse_cohort(chains, motion, threads=threads)
+    assert len(batched) == len(chains)
+    for chain, res in zip(chains, batched, strict=True):
+        ref = analyse_spine(chain, motion)
+        for name in ("tau_rnea", "tau_spring", "tau", "forces"):
+            value = getattr(res, name)
+            np.testing.assert_allclose(value, getattr(ref, name), rtol=1e-12, atol=1e-9)
+            assert not value.flags.writeable
+
+
+def test_cohort_without_springs_has_zero_spring_torques():
+    """All stiffness zero: the spring torques are zero and tau is the RNEA torque."""
+    chains = [build_spine(make()) for make in ALL]
+    res = analyse_cohort(chains, spine_motion(duration=0.2))
+    for r, chain in zip(res, chains, strict=True):
+        assert not np.any(r.tau_spring)
+        np.testing.assert_array_equal(r.tau, r.tau_rnea)
+        ref = analyse_spine(chain, r.motion)
+        np.testing.assert_allclose(r.forces, ref.forces, rtol=1e-12, atol=1e-9)
 
 
 @pytest.mark.parametrize("amplitudes", [(45.0, 45.0, 45.0), (30.0, 20.0, 40.0)])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -215,36 +216,50 @@ def analyse_cohort(
     forces = np.empty((nj, count, n))
     views = [x.transpose(1, 2, 0) for x in (tau_rnea, tau_spring, tau, forces)]
     v_rnea, v_spring, v_tau, v_forces = views
+
+    def springs_and_forces(lo: int, hi: int, start: int) -> None:
+        """Subjects lo:hi of the chunk that starts at ``start``: copy their RNEA torques out of
+        the scratch, add the springs, solve for the forces."""
+        np.copyto(tau_rnea[:, lo:hi], scratch[:, lo - start : hi - start].transpose(2, 1, 0))
+        part = PlanarChain(**{f: getattr(planar, f)[lo:hi] for f in _PLANAR_FIELDS}, g=planar.g)
+        if springs:
+            np.negative(part.spring_gradient(q), out=v_spring[lo:hi])
+            np.subtract(v_rnea[lo:hi], v_spring[lo:hi], out=v_tau[lo:hi])
+        part.disturbing_forces(q, v_tau[lo:hi], out=v_forces[lo:hi])
+
+    from concurrent.futures import ThreadPoolExecutor
+
     from tqdm import tqdm
 
+    # numpy releases the GIL in its loops: the other cores share each chunk's springs and forces
+    # (threads that wait sleep: nothing spins).
     bar = tqdm(total=count, desc=desc, unit="subject", disable=not progress, leave=False)
-    for start in range(0, count, chunk):
-        stop = min(start + chunk, count)
-        for first in range(start, stop, size):
-            # This block's subjects into the first model, copied (in C++) to the others.
-            jid = 1
-            for pose, dyn in zip(
-                pose_rows[first * nj : (first + size) * nj],
-                dynamic_rows[first * nj : (first + size) * nj],
-                strict=True,
-            ):
-                placements[jid] = pin.XYZQUATToSE3(pose)
-                inertias[jid] = pin.Inertia.FromDynamicParameters(dyn)
-                jid += 1
-            for k in range(1, len(pool_models)):
-                pool_models[k] = first_model
-            column = first - start
-            out = scratch[:, column : column + size].reshape(n, size * nj).T
-            pin.rneaInParallel(threads, pool, qf, vf, af, out)
-        np.copyto(tau_rnea[:, start:stop], scratch[:, : stop - start].transpose(2, 1, 0))
-        part = PlanarChain(
-            **{f: getattr(planar, f)[start:stop] for f in _PLANAR_FIELDS}, g=planar.g
-        )
-        if springs:
-            np.negative(part.spring_gradient(q), out=v_spring[start:stop])
-            np.subtract(v_rnea[start:stop], v_spring[start:stop], out=v_tau[start:stop])
-        part.disturbing_forces(q, v_tau[start:stop], out=v_forces[start:stop])
-        bar.update(stop - start)
+    with ThreadPoolExecutor(max(threads - 1, 1)) as helpers:  # started on first use
+        for start in range(0, count, chunk):
+            stop = min(start + chunk, count)
+            for first in range(start, stop, size):
+                # This block's subjects into the first model, copied (in C++) to the others.
+                jid = 1
+                for pose, dyn in zip(
+                    pose_rows[first * nj : (first + size) * nj],
+                    dynamic_rows[first * nj : (first + size) * nj],
+                    strict=True,
+                ):
+                    placements[jid] = pin.XYZQUATToSE3(pose)
+                    inertias[jid] = pin.Inertia.FromDynamicParameters(dyn)
+                    jid += 1
+                for k in range(1, len(pool_models)):
+                    pool_models[k] = first_model
+                column = first - start
+                out = scratch[:, column : column + size].reshape(n, size * nj).T
+                pin.rneaInParallel(threads, pool, qf, vf, af, out)
+            cuts = np.linspace(start, stop, threads + 1).astype(int).tolist()
+            parts = [(lo, hi) for lo, hi in itertools.pairwise(cuts) if hi > lo]
+            pending = [helpers.submit(springs_and_forces, lo, hi, start) for lo, hi in parts[1:]]
+            springs_and_forces(*parts[0], start)
+            for job in pending:
+                job.result()
+            bar.update(stop - start)
     bar.close()
     for array in views:
         array.flags.writeable = False
