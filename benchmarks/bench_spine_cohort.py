@@ -2,7 +2,7 @@
 frames, interleaved rounds, on a quiet machine and under load.
 
 Run: python benchmarks/bench_spine_cohort.py [--subjects N] [--rounds R] [--loaded K]
-                                             [--wait-policy passive|active]
+                                             [--wait-policy passive|active] [--breakdown]
 
 Each round times, in alternating order, the full analysis (RNEA torques, spring torques,
 disturbing forces: ``humanbody.spine.analysis.analyse_cohort``) and raw ``pin.rneaInParallel``
@@ -13,6 +13,8 @@ in the same round. ``--loaded K`` then repeats the rounds with K busy-loop proce
 
 ``--wait-policy`` sets ``OMP_WAIT_POLICY`` before pinocchio is imported; by default ``import
 humanbody`` makes it PASSIVE (``active`` shows what spinning OpenMP threads cost under load).
+``--breakdown`` adds RNEA alone as the pipeline runs it (forests of ``FOREST_SUBJECTS``
+subjects) and as it ran before (one call per subject), to show where the time goes.
 Targets (issue 15): pipeline >= 1,000,000 frames/s and >= 0.9x raw.
 """
 
@@ -26,33 +28,37 @@ import subprocess
 import sys
 import time
 import warnings
+from collections.abc import Callable
 
 
-def _rounds(analysis, raw, rounds: int) -> tuple[list[float], list[float]]:
-    times: dict[str, list[float]] = {"pipeline": [], "raw": []}
+def _rounds(cases: dict[str, Callable[[], object]], rounds: int) -> dict[str, list[float]]:
+    """Each case once a round, the order reversed every other round."""
+    times: dict[str, list[float]] = {name: [] for name in cases}
     for r in range(rounds):
-        order = (("pipeline", analysis), ("raw", raw))
-        for name, f in order if r % 2 == 0 else order[::-1]:
+        for name, f in list(cases.items())[:: 1 if r % 2 == 0 else -1]:
             start = time.perf_counter()
             f()
             times[name].append(time.perf_counter() - start)
-    return times["pipeline"], times["raw"]
+    return times
 
 
-def _report(label: str, frames: int, pipeline: list[float], raw: list[float]) -> None:
+def _report(label: str, frames: int, times: dict[str, list[float]]) -> None:
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"\n{label} (load average after: {load})")
-    for name, seconds in (("pipeline (analyse_cohort)", pipeline), ("raw rneaInParallel", raw)):
+    raw = times[RAW]
+    for name, seconds in times.items():
         med, best = statistics.median(seconds), min(seconds)
+        ratio = statistics.median(r / s for r, s in zip(raw, seconds, strict=True))
         print(
-            f"  {name:<26s} median {med:.3f} s = {frames / med / 1e6:5.2f} M frames/s;"
-            f" best {best:.3f} s = {frames / best / 1e6:5.2f} M frames/s"
+            f"  {name:<44s} median {med:.3f} s = {frames / med / 1e6:5.2f} M frames/s;"
+            f" best {best:.3f} s; speed / raw in the same round: median {ratio:.2f}x"
         )
-    ratios = [r / p for p, r in zip(pipeline, raw, strict=True)]
-    print(
-        f"  pipeline / raw speed: median {statistics.median(ratios):.2f}x"
-        f" (rounds: {' '.join(f'{x:.2f}' for x in ratios)})"
-    )
+    ratios = [r / p for p, r in zip(times[PIPELINE], raw, strict=True)]
+    print(f"  pipeline / raw, each round: {' '.join(f'{x:.2f}' for x in ratios)}")
+
+
+RAW = "raw rneaInParallel (one call)"
+PIPELINE = "pipeline (analyse_cohort)"
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -61,6 +67,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--rounds", type=int, default=7)
     parser.add_argument("--loaded", type=int, default=0, metavar="K")
     parser.add_argument("--wait-policy", choices=("passive", "active"))
+    parser.add_argument("--breakdown", action="store_true", help="also time RNEA alone")
     args = parser.parse_args(argv)
     if args.wait_policy:  # before pinocchio (libgomp) is loaded, which reads it once
         os.environ["OMP_WAIT_POLICY"] = args.wait_policy.upper()
@@ -71,6 +78,7 @@ def main(argv: list[str] | None = None) -> None:
     import pinocchio as pin
 
     from humanbody import Sex, Subject, build_spine, load_model
+    from humanbody.spine import analysis as analysis_module
     from humanbody.spine.analysis import analyse_cohort, spine_motion
     from humanbody.warnings import OutsidePopulationWarning
 
@@ -105,6 +113,24 @@ def main(argv: list[str] | None = None) -> None:
     def raw():
         return pin.rneaInParallel(threads, pool, q, v, a)
 
+    cases = {PIPELINE: analysis, RAW: raw}
+    if args.breakdown:  # RNEA alone, as the pipeline calls it: where the time goes
+        one = [np.asfortranarray(x.T) for x in (motion.q, motion.v, motion.a)]
+        size = analysis_module.FOREST_SUBJECTS
+        forest = pin.ModelPool(analysis_module._forest(pool.getModel(0), size), threads)
+        block = [np.asfortranarray(np.tile(x, (size, 1))) for x in one]
+
+        def per_subject():  # the cohort as one call per subject (before this change)
+            for _ in range(args.subjects):
+                pin.rneaInParallel(threads, pool, *one)
+
+        def forests():
+            for _ in range(-(-args.subjects // size)):
+                pin.rneaInParallel(threads, forest, *block)
+
+        cases[f"RNEA alone, {args.subjects:,} one-subject calls"] = per_subject
+        cases[f"RNEA alone, {-(-args.subjects // size)} forest-of-{size} calls"] = forests
+
     check = np.abs(analysis()[0].tau_rnea - np.asarray(raw())[:, :n].T).max()
     print(
         f"{args.subjects} subjects x {n} frames = {frames:,} frames, {threads} threads,"
@@ -114,18 +140,15 @@ def main(argv: list[str] | None = None) -> None:
     )
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"load average before: {load}")
-    _report("quiet", frames, *_rounds(analysis, raw, args.rounds))
+    _report("quiet", frames, _rounds(cases, args.rounds))
     if args.loaded:
         busy = [
             subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(args.loaded)
         ]
         try:
             time.sleep(1.0)
-            _report(
-                f"loaded: {args.loaded} busy-loop processes",
-                frames,
-                *_rounds(analysis, raw, args.rounds),
-            )
+            label = f"loaded: {args.loaded} busy-loop processes"
+            _report(label, frames, _rounds(cases, args.rounds))
         finally:
             for p in busy:
                 p.kill()

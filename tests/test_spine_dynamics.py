@@ -29,8 +29,8 @@ def test_batched_analysis_equals_per_subject_analysis():
 @pytest.mark.parametrize("threads", [1, 2])
 def test_forest_blocks_and_chunks_equal_per_subject_analysis(monkeypatch, threads):
     """21 subjects in chunks of 16: forests of 8 (the second chunk's one block is short, its
-    spare copies still hold earlier subjects), split between ``threads`` for the forces. Every
-    subject equals its own URDF's analysis, and the results are read-only."""
+    spare copies still hold earlier subjects), RNEA on ``threads``. Every subject equals its own
+    URDF's analysis, and the results are read-only."""
     monkeypatch.setattr(analysis, "CHUNK_SUBJECTS", 16)
     assert analysis.FOREST_SUBJECTS == 8
     chains = [

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -86,10 +85,12 @@ def analyse_spine(chain: Chain, motion: Motion, *, threads: int | None = None) -
 #: Subjects per Pinocchio model in ``analyse_cohort``: the model is a forest of this many
 #: copies of the spine chain, each hanging from the universe, so one ``rneaInParallel`` call
 #: runs them all. Pinocchio's ``Data`` allocates tensors of nv^3 entries (nv = 3 x this), which
-#: bounds it: 8 subjects take 1 ms to allocate, 64 take 0.5 s.
+#: bounds it: on this machine a pool for 8 subjects takes 1 ms to allocate, for 64 0.5 s.
 FOREST_SUBJECTS = 8
 #: Subjects whose springs and forces are computed together, right after their RNEA, while their
-#: torques are still in the cache (a multiple of ``FOREST_SUBJECTS``).
+#: torques are still in the cache (a multiple of ``FOREST_SUBJECTS``). Splitting a chunk between
+#: Python threads (numpy releases the GIL) was slower: its operations are too short for the GIL
+#: hand-overs.
 CHUNK_SUBJECTS = 64
 
 
@@ -141,7 +142,8 @@ def _forest(template: object, copies: int) -> object:
     each tree hanging from the universe: copy ``b``'s joint ``j`` is ``b * (njoints - 1) + j``.
 
     RNEA on it computes each copy exactly as on ``template`` alone: a joint's recursion only
-    reads its own ancestors (``tests/test_spine_dynamics.py`` checks it changes no number).
+    reads its own ancestors (``tests/test_spine_dynamics.py`` checks each subject against its own
+    URDF's model).
     """
     import pinocchio as pin
 
@@ -217,49 +219,39 @@ def analyse_cohort(
     views = [x.transpose(1, 2, 0) for x in (tau_rnea, tau_spring, tau, forces)]
     v_rnea, v_spring, v_tau, v_forces = views
 
-    def springs_and_forces(lo: int, hi: int, start: int) -> None:
-        """Subjects lo:hi of the chunk that starts at ``start``: copy their RNEA torques out of
-        the scratch, add the springs, solve for the forces."""
-        np.copyto(tau_rnea[:, lo:hi], scratch[:, lo - start : hi - start].transpose(2, 1, 0))
-        part = PlanarChain(**{f: getattr(planar, f)[lo:hi] for f in _PLANAR_FIELDS}, g=planar.g)
-        if springs:
-            np.negative(part.spring_gradient(q), out=v_spring[lo:hi])
-            np.subtract(v_rnea[lo:hi], v_spring[lo:hi], out=v_tau[lo:hi])
-        part.disturbing_forces(q, v_tau[lo:hi], out=v_forces[lo:hi])
+    def rnea(first: int, start: int) -> None:
+        """The block of subjects from ``first`` into the forest, RNEA into the chunk's scratch."""
+        rows = slice(first * nj, (first + size) * nj)
+        for jid, (pose, dyn) in enumerate(
+            zip(pose_rows[rows], dynamic_rows[rows], strict=True), start=1
+        ):
+            placements[jid] = pin.XYZQUATToSE3(pose)
+            inertias[jid] = pin.Inertia.FromDynamicParameters(dyn)
+        for k in range(1, len(pool_models)):
+            pool_models[k] = first_model  # a C++ copy of the whole model
+        out = scratch[:, first - start : first - start + size].reshape(n, size * nj).T
+        pin.rneaInParallel(threads, pool, qf, vf, af, out)
 
-    from concurrent.futures import ThreadPoolExecutor
+    def springs_and_forces(start: int, stop: int) -> None:
+        """The chunk's RNEA torques out of the scratch, the springs, the forces."""
+        np.copyto(tau_rnea[:, start:stop], scratch[:, : stop - start].transpose(2, 1, 0))
+        part = PlanarChain(
+            **{f: getattr(planar, f)[start:stop] for f in _PLANAR_FIELDS}, g=planar.g
+        )
+        if springs:
+            np.negative(part.spring_gradient(q), out=v_spring[start:stop])
+            np.subtract(v_rnea[start:stop], v_spring[start:stop], out=v_tau[start:stop])
+        part.disturbing_forces(q, v_tau[start:stop], out=v_forces[start:stop])
 
     from tqdm import tqdm
 
-    # numpy releases the GIL in its loops: the other cores share each chunk's springs and forces
-    # (threads that wait sleep: nothing spins).
     bar = tqdm(total=count, desc=desc, unit="subject", disable=not progress, leave=False)
-    with ThreadPoolExecutor(max(threads - 1, 1)) as helpers:  # started on first use
-        for start in range(0, count, chunk):
-            stop = min(start + chunk, count)
-            for first in range(start, stop, size):
-                # This block's subjects into the first model, copied (in C++) to the others.
-                jid = 1
-                for pose, dyn in zip(
-                    pose_rows[first * nj : (first + size) * nj],
-                    dynamic_rows[first * nj : (first + size) * nj],
-                    strict=True,
-                ):
-                    placements[jid] = pin.XYZQUATToSE3(pose)
-                    inertias[jid] = pin.Inertia.FromDynamicParameters(dyn)
-                    jid += 1
-                for k in range(1, len(pool_models)):
-                    pool_models[k] = first_model
-                column = first - start
-                out = scratch[:, column : column + size].reshape(n, size * nj).T
-                pin.rneaInParallel(threads, pool, qf, vf, af, out)
-            cuts = np.linspace(start, stop, threads + 1).astype(int).tolist()
-            parts = [(lo, hi) for lo, hi in itertools.pairwise(cuts) if hi > lo]
-            pending = [helpers.submit(springs_and_forces, lo, hi, start) for lo, hi in parts[1:]]
-            springs_and_forces(*parts[0], start)
-            for job in pending:
-                job.result()
-            bar.update(stop - start)
+    for start in range(0, count, chunk):
+        stop = min(start + chunk, count)
+        for first in range(start, stop, size):
+            rnea(first, start)
+        springs_and_forces(start, stop)
+        bar.update(stop - start)
     bar.close()
     for array in views:
         array.flags.writeable = False

@@ -209,21 +209,26 @@ class PlanarChain:
     def disturbing_forces(self, q: Array, tau: Array, *, out: Array | None = None) -> Array:
         """(..., n) forces [N] at the centres of mass, perpendicular to the links, giving tau.
 
-        Back substitution on the upper-triangular force map (its diagonal entries are the
-        a_i > 0, so it is always solvable), row n-1 first, with one temporary per row. ``out``,
-        if given, receives the forces (it must not overlap ``tau``).
+        Back substitution on the force map, from the last link. In absolute angles it is
+        a_phi (A = T^T a_phi): with tau_phi_j = tau_j - tau_{j+1}, row j reads
+        a_j F_j + L_j sum_{i > j} cos(phi_i - phi_j) F_i = tau_phi_j, so each step needs only
+        the frames' cosines and the links' lengths, and a_j > 0 makes it always solvable.
+        ``out``, if given, receives the forces (it must not overlap ``tau``).
         """
-        A = self._force_map_entries(q)
+        phi = q @ self.T.T
         shape = np.broadcast_shapes(np.shape(tau), (*self._leading_shape(q), self.n))
         tau = np.broadcast_to(tau, shape)
         F = np.empty(shape) if out is None else out
-        for r in range(self.n - 1, -1, -1):
-            rest = None  # sum_{i > r} A[r, i] F_i, accumulated in place
-            for i in range(r + 1, self.n):
-                term = np.asarray(A[(r, i)] * F[..., i])
-                rest = term if rest is None else np.add(rest, term, out=rest)
-            rhs = tau[..., r] if rest is None else np.subtract(tau[..., r], rest, out=rest)
-            np.divide(rhs, A[(r, r)], out=F[..., r])
+        last = self.n - 1
+        np.divide(tau[..., last], self.coms[..., last], out=F[..., last])
+        for j in range(last - 1, -1, -1):
+            pull = np.cos(phi[..., j + 1] - phi[..., j]) * F[..., j + 1]
+            for i in range(j + 2, self.n):
+                pull += np.cos(phi[..., i] - phi[..., j]) * F[..., i]
+            pull *= self.lengths[..., j]
+            rhs = tau[..., j] - tau[..., j + 1]
+            rhs -= pull
+            np.divide(rhs, self.coms[..., j], out=F[..., j])
         return F
 
 
