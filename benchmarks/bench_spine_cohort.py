@@ -2,7 +2,7 @@
 frames, interleaved rounds, on a quiet machine and under load.
 
 Run: python benchmarks/bench_spine_cohort.py [--subjects N] [--rounds R] [--loaded K]
-                                             [--wait-policy passive|active] [--breakdown]
+                                 [--wait-policy passive|active|gnu-default] [--breakdown]
 
 Each round times, in alternating order, the full analysis (RNEA torques, spring torques,
 disturbing forces: ``humanbody.spine.analysis.analyse_cohort``) and raw ``pin.rneaInParallel``
@@ -11,8 +11,9 @@ input prepared beforehand, output allocated by Pinocchio). The ratio is raw time
 in the same round. ``--loaded K`` then repeats the rounds with K busy-loop processes
 (``python -c "while True: pass"``) started by this script and killed after.
 
-``--wait-policy`` sets ``OMP_WAIT_POLICY`` before pinocchio is imported; by default ``import
-humanbody`` makes it PASSIVE (``active`` shows what spinning OpenMP threads cost under load).
+``--wait-policy`` chooses how OpenMP threads wait, before pinocchio is imported: by default
+``import humanbody`` makes it PASSIVE; ``gnu-default`` is libgomp's own default (spin 300,000
+times, then sleep; ``GOMP_SPINCOUNT=300000``), ``active`` spins.
 ``--breakdown`` adds RNEA alone as the pipeline runs it (forests of ``FOREST_SUBJECTS``
 subjects) and as it ran before (one call per subject), to show where the time goes.
 Targets (issue 15): pipeline >= 1,000,000 frames/s and >= 0.9x raw.
@@ -66,10 +67,13 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--subjects", type=int, default=1000)
     parser.add_argument("--rounds", type=int, default=7)
     parser.add_argument("--loaded", type=int, default=0, metavar="K")
-    parser.add_argument("--wait-policy", choices=("passive", "active"))
+    parser.add_argument("--wait-policy", choices=("passive", "active", "gnu-default"))
     parser.add_argument("--breakdown", action="store_true", help="also time RNEA alone")
     args = parser.parse_args(argv)
-    if args.wait_policy:  # before pinocchio (libgomp) is loaded, which reads it once
+    # Before pinocchio loads libgomp, which reads them once.
+    if args.wait_policy == "gnu-default":  # libgomp's own default: spin 300,000 times, then sleep
+        os.environ["GOMP_SPINCOUNT"] = "300000"  # (humanbody then leaves OMP_WAIT_POLICY unset)
+    elif args.wait_policy:
         os.environ["OMP_WAIT_POLICY"] = args.wait_policy.upper()
 
     # humanbody first: it chooses the OpenMP wait policy before pinocchio loads.
@@ -134,7 +138,8 @@ def main(argv: list[str] | None = None) -> None:
     check = np.abs(analysis()[0].tau_rnea - np.asarray(raw())[:, :n].T).max()
     print(
         f"{args.subjects} subjects x {n} frames = {frames:,} frames, {threads} threads,"
-        f" OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', '(unset)')},"
+        f" OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', '(unset)')}"
+        f" GOMP_SPINCOUNT={os.environ.get('GOMP_SPINCOUNT', '(unset)')},"
         f" {args.rounds} interleaved rounds; subject 0: pipeline - raw torques {check:.1e} N m;"
         f" building the {args.subjects} chains {built:.3f} s (not timed below)"
     )

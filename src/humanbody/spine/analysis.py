@@ -206,21 +206,23 @@ def analyse_cohort(
     planar = PlanarChain.from_spines(chains)
     springs = bool(np.any(planar.stiffness))
     chunk = max(size, CHUNK_SUBJECTS // size * size)
-    # Pinocchio writes each block's (joints, frames) torques straight into the columns of one
-    # chunk's (frames, subjects, joints) scratch array.
-    scratch = np.empty((n, chunk, nj))
-    # The results live joint-major, (joints, subjects, frames), so that each joint's values of a
-    # chunk are one contiguous block for the element-wise springs and forces; ``views`` show
-    # them as (subjects, frames, joints).
-    tau_rnea = np.empty((nj, count, n))
+    # Pinocchio writes each block's (joints, frames) torques straight into its columns of the
+    # (frames, subjects, joints) RNEA result; a short last block writes spare columns past it.
+    rnea_out = np.empty((n, -(-count // size) * size, nj))
+    # Springs and forces are element-wise: they run joint-major, (joints, subjects, frames), so
+    # that each joint's values of a chunk are one contiguous block. ``joint_major`` holds the
+    # chunk's RNEA torques so; the springs' torques, tau and the forces are stored so.
+    joint_major = np.empty((nj, chunk, n))
     tau_spring = np.empty((nj, count, n)) if springs else np.zeros((nj, count, n))
-    tau = np.empty((nj, count, n)) if springs else tau_rnea
+    tau = np.empty((nj, count, n)) if springs else None
     forces = np.empty((nj, count, n))
-    views = [x.transpose(1, 2, 0) for x in (tau_rnea, tau_spring, tau, forces)]
-    v_rnea, v_spring, v_tau, v_forces = views
+    # All seen as (subjects, frames, joints).
+    v_rnea = rnea_out[:, :count].transpose(1, 0, 2)
+    v_spring, v_forces = (x.transpose(1, 2, 0) for x in (tau_spring, forces))
+    v_tau = v_rnea if tau is None else tau.transpose(1, 2, 0)
 
-    def rnea(first: int, start: int) -> None:
-        """The block of subjects from ``first`` into the forest, RNEA into the chunk's scratch."""
+    def rnea(first: int) -> None:
+        """The block of subjects from ``first`` into the forest, their RNEA into ``rnea_out``."""
         rows = slice(first * nj, (first + size) * nj)
         for jid, (pose, dyn) in enumerate(
             zip(pose_rows[rows], dynamic_rows[rows], strict=True), start=1
@@ -229,19 +231,21 @@ def analyse_cohort(
             inertias[jid] = pin.Inertia.FromDynamicParameters(dyn)
         for k in range(1, len(pool_models)):
             pool_models[k] = first_model  # a C++ copy of the whole model
-        out = scratch[:, first - start : first - start + size].reshape(n, size * nj).T
+        out = rnea_out[:, first : first + size].reshape(n, size * nj).T
         pin.rneaInParallel(threads, pool, qf, vf, af, out)
 
     def springs_and_forces(start: int, stop: int) -> None:
-        """The chunk's RNEA torques out of the scratch, the springs, the forces."""
-        np.copyto(tau_rnea[:, start:stop], scratch[:, : stop - start].transpose(2, 1, 0))
+        """The chunk's springs and forces, from its RNEA torques (still in the cache)."""
+        rnea_chunk = joint_major[:, : stop - start]
+        np.copyto(rnea_chunk, rnea_out[:, start:stop].transpose(2, 1, 0))
+        tau_chunk = rnea_chunk.transpose(1, 2, 0)
         part = PlanarChain(
             **{f: getattr(planar, f)[start:stop] for f in _PLANAR_FIELDS}, g=planar.g
         )
         if springs:
             np.negative(part.spring_gradient(q), out=v_spring[start:stop])
-            np.subtract(v_rnea[start:stop], v_spring[start:stop], out=v_tau[start:stop])
-        part.disturbing_forces(q, v_tau[start:stop], out=v_forces[start:stop])
+            tau_chunk = np.subtract(tau_chunk, v_spring[start:stop], out=v_tau[start:stop])
+        part.disturbing_forces(q, tau_chunk, out=v_forces[start:stop])
 
     from tqdm import tqdm
 
@@ -249,11 +253,11 @@ def analyse_cohort(
     for start in range(0, count, chunk):
         stop = min(start + chunk, count)
         for first in range(start, stop, size):
-            rnea(first, start)
+            rnea(first)
         springs_and_forces(start, stop)
         bar.update(stop - start)
     bar.close()
-    for array in views:
+    for array in (v_rnea, v_spring, v_tau, v_forces):
         array.flags.writeable = False
     return [
         SpineResult(motion, v_rnea[s], v_spring[s], v_tau[s], v_forces[s]) for s in range(count)
