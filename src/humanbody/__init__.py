@@ -20,7 +20,7 @@ from humanbody._version import __version__
 # runtime reads its wait policy once, when it is loaded with pinocchio, so it is chosen here,
 # before any humanbody module imports pinocchio, and only if the environment has not: a user's
 # OMP_WAIT_POLICY or GOMP_SPINCOUNT wins, and if pinocchio is already loaded it is too late
-# (the variable then stays unset, so that it tells the truth; docs/spine-dynamics.md, "Speed").
+# (the variable then stays unset, so that it tells the truth; docs/spine-dynamics.md, "Throughput").
 if not {"OMP_WAIT_POLICY", "GOMP_SPINCOUNT"} & os.environ.keys() and "pinocchio" not in sys.modules:
     os.environ["OMP_WAIT_POLICY"] = "PASSIVE"
 

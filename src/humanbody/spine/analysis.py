@@ -182,7 +182,8 @@ def analyse_cohort(
 
     The calls are short: on a machine busy with other work, OpenMP threads that spin while they
     wait for each other take the CPU their partner needs. ``import humanbody`` therefore sets
-    ``OMP_WAIT_POLICY=PASSIVE`` unless the environment chooses (docs/spine-dynamics.md, "Speed").
+    ``OMP_WAIT_POLICY=PASSIVE`` unless the environment chooses (docs/spine-dynamics.md,
+    "Throughput").
     """
     import os
 
