@@ -88,5 +88,5 @@ def test_only_reports_save_figures_and_files_go_through_one_helper():
             assert ".savefig(" not in text, rel
         if rel.startswith("reports/") or rel == "files.py":
             continue
-        assert '.open("w' not in text and 'open(path, "w' not in text, rel
+        assert '.open("w' not in text and "open(path, \"w" not in text, rel
         assert ".write_text(" not in text and ".write_bytes(" not in text, rel
