@@ -82,23 +82,84 @@ def analyse_spine(chain: Chain, motion: Motion, *, threads: int | None = None) -
     return SpineResult(motion, tau_rnea, tau_spring, tau, forces)
 
 
-def _spine_parameters(chain: Chain, names: list[str]) -> list[tuple[object, object]]:
-    """(placement, inertia) per joint of ``names``, in Pinocchio types, from ``chain``."""
+#: Subjects per Pinocchio model in ``analyse_cohort``: the model is a forest of this many
+#: copies of the spine chain, each hanging from the universe, so one ``rneaInParallel`` call
+#: runs them all. Pinocchio's ``Data`` allocates tensors of nv^3 entries (nv = 3 x this), which
+#: bounds it: on this machine a pool for 8 subjects takes 1 ms to allocate, for 64 0.5 s.
+FOREST_SUBJECTS = 8
+#: Subjects whose springs and forces are computed together, right after their RNEA, while their
+#: torques are still in the cache (a multiple of ``FOREST_SUBJECTS``). Splitting a chunk between
+#: Python threads (numpy releases the GIL) was slower: its operations are too short for the GIL
+#: hand-overs.
+CHUNK_SUBJECTS = 64
+
+
+def _cohort_parameters(chains: list[Chain], names: list[str]) -> tuple[Array, Array]:
+    """Each subject's joint placements and body inertias for joints ``names``, as Pinocchio
+    reads them in bulk: (S, nj, 7) xyz + unit quaternion (rotation identity, as the spine's
+    joints have no rpy) and (S, nj, 10) dynamic parameters [m, m c, I about the joint origin:
+    xx, xy, yy, xz, yz, zz], computed for the whole cohort at once in numpy.
+    """
+    xyz, mass, com, inertia = [], [], [], []
+    for chain in chains:
+        joints = {j.name: j for j in chain.joints}
+        links = {link.name: link for link in chain.links}
+        for name in names:
+            joint = joints[name]
+            ine = links[joint.child].inertial
+            xyz.append(joint.xyz)
+            mass.append(ine.mass)
+            com.append(ine.com)
+            inertia.append(ine.inertia)
+    shape = (len(chains), len(names))
+    placements = np.zeros((*shape, 7))
+    placements[..., :3] = np.reshape(xyz, (*shape, 3))
+    placements[..., 6] = 1.0
+    m = np.reshape(mass, shape)
+    cx, cy, cz = np.moveaxis(np.reshape(com, (*shape, 3)), -1, 0)
+    ixx, ixy, ixz, iyy, iyz, izz = np.moveaxis(np.reshape(inertia, (*shape, 6)), -1, 0)
+    # Parallel axes: I_origin = I_com + m (|c|^2 1 - c c^T).
+    dynamic = np.stack(
+        [
+            m,
+            m * cx,
+            m * cy,
+            m * cz,
+            ixx + m * (cy * cy + cz * cz),
+            ixy - m * cx * cy,
+            iyy + m * (cx * cx + cz * cz),
+            ixz - m * cx * cz,
+            iyz - m * cy * cz,
+            izz + m * (cx * cx + cy * cy),
+        ],
+        axis=-1,
+    )
+    return placements, dynamic
+
+
+def _forest(template: object, copies: int) -> object:
+    """A Pinocchio model of ``copies`` independent copies of ``template``'s joints and bodies,
+    each tree hanging from the universe: copy ``b``'s joint ``j`` is ``b * (njoints - 1) + j``.
+
+    RNEA on it computes each copy exactly as on ``template`` alone: a joint's recursion only
+    reads its own ancestors (``tests/test_spine_dynamics.py`` checks each subject against its own
+    URDF's model).
+    """
     import pinocchio as pin
 
-    joints = {j.name: j for j in chain.joints}
-    links = {link.name: link for link in chain.links}
-    out = []
-    for name in names:
-        joint = joints[name]
-        ine = links[joint.child].inertial
-        out.append(
-            (
-                pin.SE3(np.eye(3), np.array(joint.xyz)),
-                pin.Inertia(ine.mass, np.array(ine.com), ine.tensor),
+    forest = pin.Model()
+    forest.gravity = template.gravity
+    for b in range(copies):
+        ids = {0: 0}
+        for j in range(1, template.njoints):
+            ids[j] = forest.addJoint(
+                ids[template.parents[j]],
+                template.joints[j],
+                template.jointPlacements[j],
+                f"{b}/{template.names[j]}",
             )
-        )
-    return out
+            forest.appendBodyToJoint(ids[j], template.inertias[j], pin.SE3.Identity())
+    return forest
 
 
 def analyse_cohort(
@@ -111,9 +172,18 @@ def analyse_cohort(
 ) -> list[SpineResult]:
     """``analyse_spine`` for many subjects along one motion, batched.
 
-    One Pinocchio model pool is reused: each subject's placements and inertias are written into
-    it and ``rneaInParallel`` runs all frames; springs and forces run for all subjects at once in
-    the vectorised planar geometry. No Python loop runs per frame.
+    RNEA runs in Pinocchio on a forest of ``FOREST_SUBJECTS`` subjects (``_forest``): each
+    subject's placements and inertias are written into its copy of the chain and one
+    ``rneaInParallel`` call runs all frames of all of them, so the cohort takes a few hundred
+    calls, not one per subject. Springs and forces run in the vectorised planar geometry, a chunk
+    of subjects at a time, into arrays allocated once for the cohort. No Python loop runs per
+    frame. The results' arrays are read-only views of those; without springs (all stiffness
+    zero) ``tau`` is ``tau_rnea`` itself.
+
+    The calls are short: on a machine busy with other work, OpenMP threads that spin while they
+    wait for each other take the CPU their partner needs. ``import humanbody`` therefore sets
+    ``OMP_WAIT_POLICY=PASSIVE`` unless the environment chooses (docs/spine-dynamics.md,
+    "Throughput").
     """
     import os
 
@@ -123,28 +193,76 @@ def analyse_cohort(
     q, v, a = motion.q[:, idx], motion.v[:, idx], motion.a[:, idx]
     threads = threads or os.cpu_count() or 1
     template = load_model(chains[0]).model
-    pool = pin.ModelPool(template, threads)
-    qc, vc, ac = (np.ascontiguousarray(x.T) for x in (q, v, a))
-    tau_rnea = np.empty((len(chains), len(q), 3))
     names = list(template.names)[1:]
-    # Each subject's placements and inertias are written into the pool's models in place: one
-    # parsed URDF serves the cohort (tests/test_spine_dynamics.py checks it changes no number).
-    models = [pool.getModel(k) for k in range(pool.size())]
+    nj, n, count = len(names), len(q), len(chains)
+    size = min(FOREST_SUBJECTS, count)
+    pool = pin.ModelPool(_forest(template, size), threads)
+    pool_models, first_model = pool.getModels(), pool.getModel(0)
+    placements, inertias = first_model.jointPlacements, first_model.inertias
+    poses, dynamic = _cohort_parameters(chains, names)
+    # Rows per (subject, joint); a short last block keeps its spare copies' previous subjects.
+    pose_rows, dynamic_rows = list(poses.reshape(-1, 7)), list(dynamic.reshape(-1, 10))
+    # Every copy runs the same motion: (size * nj, frames), column-major as Pinocchio reads it.
+    qf, vf, af = (np.asfortranarray(np.tile(x.T, (size, 1))) for x in (q, v, a))
+    planar = PlanarChain.from_spines(chains)
+    springs = bool(np.any(planar.stiffness))
+    chunk = max(size, CHUNK_SUBJECTS // size * size)
+    # Pinocchio writes each block's (joints, frames) torques straight into its columns of the
+    # (frames, subjects, joints) RNEA result; a short last block writes spare columns past it.
+    rnea_out = np.empty((n, -(-count // size) * size, nj))
+    # Springs and forces are element-wise: they run joint-major, (joints, subjects, frames), so
+    # that each joint's values of a chunk are one contiguous block. ``joint_major`` holds the
+    # chunk's RNEA torques so; the springs' torques, tau and the forces are stored so.
+    joint_major = np.empty((nj, chunk, n))
+    tau_spring = np.empty((nj, count, n)) if springs else np.zeros((nj, count, n))
+    tau = np.empty((nj, count, n)) if springs else None
+    forces = np.empty((nj, count, n))
+    # All seen as (subjects, frames, joints).
+    v_rnea = rnea_out[:, :count].transpose(1, 0, 2)
+    v_spring, v_forces = (x.transpose(1, 2, 0) for x in (tau_spring, forces))
+    v_tau = v_rnea if tau is None else tau.transpose(1, 2, 0)
+
+    def rnea(first: int) -> None:
+        """The block of subjects from ``first`` into the forest, their RNEA into ``rnea_out``."""
+        rows = slice(first * nj, (first + size) * nj)
+        for jid, (pose, dyn) in enumerate(
+            zip(pose_rows[rows], dynamic_rows[rows], strict=True), start=1
+        ):
+            placements[jid] = pin.XYZQUATToSE3(pose)
+            inertias[jid] = pin.Inertia.FromDynamicParameters(dyn)
+        for k in range(1, len(pool_models)):
+            pool_models[k] = first_model  # a C++ copy of the whole model
+        out = rnea_out[:, first : first + size].reshape(n, size * nj).T
+        pin.rneaInParallel(threads, pool, qf, vf, af, out)
+
+    def springs_and_forces(start: int, stop: int) -> None:
+        """The chunk's springs and forces, from its RNEA torques (still in the cache)."""
+        rnea_chunk = joint_major[:, : stop - start]
+        np.copyto(rnea_chunk, rnea_out[:, start:stop].transpose(2, 1, 0))
+        tau_chunk = rnea_chunk.transpose(1, 2, 0)
+        part = PlanarChain(
+            **{f: getattr(planar, f)[start:stop] for f in _PLANAR_FIELDS}, g=planar.g
+        )
+        if springs:
+            np.negative(part.spring_gradient(q), out=v_spring[start:stop])
+            tau_chunk = np.subtract(tau_chunk, v_spring[start:stop], out=v_tau[start:stop])
+        part.disturbing_forces(q, tau_chunk, out=v_forces[start:stop])
+
     from tqdm import tqdm
 
-    bar = tqdm(chains, desc=desc, unit="subject", disable=not progress, leave=False)
-    for s, chain in enumerate(bar):
-        params = _spine_parameters(chain, names)
-        for model in models:
-            for jid, (placement, inertia) in enumerate(params, start=1):
-                model.jointPlacements[jid] = placement
-                model.inertias[jid] = inertia
-        tau_rnea[s] = np.asarray(pin.rneaInParallel(threads, pool, qc, vc, ac)).reshape(3, -1).T
-    planar = PlanarChain.stack([PlanarChain.from_spine(c) for c in chains])
-    tau_spring = -planar.spring_gradient(q)
-    tau = tau_rnea - tau_spring
-    forces = planar.disturbing_forces(q, tau)
+    bar = tqdm(total=count, desc=desc, unit="subject", disable=not progress, leave=False)
+    for start in range(0, count, chunk):
+        stop = min(start + chunk, count)
+        for first in range(start, stop, size):
+            rnea(first)
+        springs_and_forces(start, stop)
+        bar.update(stop - start)
+    bar.close()
+    for array in (v_rnea, v_spring, v_tau, v_forces):
+        array.flags.writeable = False
     return [
-        SpineResult(motion, tau_rnea[s], tau_spring[s], tau[s], forces[s])
-        for s in range(len(chains))
+        SpineResult(motion, v_rnea[s], v_spring[s], v_tau[s], v_forces[s]) for s in range(count)
     ]
+
+
+_PLANAR_FIELDS = ("masses", "coms", "lengths", "inertias", "stiffness", "spring_heights")
