@@ -38,7 +38,7 @@ def cluster():
         processes=False,
         protocol="tcp",
         host="127.0.0.1",
-        dashboard_address=None,
+        dashboard_address="127.0.0.1:0",
     ) as c:
         yield c
 
@@ -256,7 +256,7 @@ def test_worker_killed_mid_chunk_is_rescheduled_and_reported(tmp_path):
         processes=True,
         protocol="tcp",
         host="127.0.0.1",
-        dashboard_address=None,
+        dashboard_address="127.0.0.1:0",
     ) as c:
         run = run_population(
             population, out, scheduler=c.scheduler_address, chunk=100, task=dying_chunk
@@ -322,7 +322,7 @@ def test_same_seed_same_dataset_whatever_the_workers(cluster, tmp_path):
         plan, tmp_path / "a", scheduler=cluster.scheduler_address, chunk=400
     )
     with distributed.LocalCluster(
-        n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None
+        n_workers=1, threads_per_worker=1, processes=False, dashboard_address="127.0.0.1:0"
     ) as one:
         runs["1 worker"] = run_population(
             plan, tmp_path / "b", scheduler=one.scheduler_address, chunk=400
@@ -349,3 +349,17 @@ def test_same_seed_same_dataset_whatever_the_workers(cluster, tmp_path):
     check = summaries[0]["cross_check"]
     assert check["subjects"] >= 4 * 4  # 4 chunks, at least their 4 spread subjects each
     assert 0 <= check["max_relative_difference"] < check["tolerance"] == 1e-9
+
+
+def test_local_cluster_listens_on_this_machine_only():
+    """The embedded cluster's scheduler and dashboard bind the loopback interface."""
+    from humanbody.reports.population import connect
+
+    client, cluster = connect("local", 1)
+    try:
+        assert cluster.scheduler.address.startswith("tcp://127.0.0.1:")
+        hosts = {s.getsockname()[0] for s in cluster.scheduler.http_server._sockets.values()}
+        assert hosts == {"127.0.0.1"}
+    finally:
+        client.close()
+        cluster.close()

@@ -86,7 +86,7 @@ def dataset(tmp_path_factory):
             processes=False,
             protocol="tcp",
             host="127.0.0.1",
-            dashboard_address=None,
+            dashboard_address="127.0.0.1:0",
         ) as cluster,
         pytest.MonkeyPatch.context() as mp,
     ):

@@ -22,6 +22,9 @@ from humanbody.spine.population import COLUMNS, EXTREME_COLUMNS, analyse_chunk
 DEFAULT_CHUNK = POPULATION_CHUNK
 #: How many times Dask re-runs a failed chunk before it is reported as failed.
 RETRIES = 2
+#: Where the local cluster's dashboard listens: this machine only, on a free port (Dask's
+#: ``dashboard_address=None`` still serves it on 0.0.0.0:8787, open to the network).
+LOCAL_DASHBOARD = "127.0.0.1:0"
 #: Seconds to wait for a ``--scheduler`` to answer.
 CONNECT_TIMEOUT_S = 3.0
 #: Bytes of Parquet per subject, measured (about 110 B: 16 float64/int64 columns, compressed),
@@ -95,7 +98,11 @@ def connect(scheduler: str, workers: int):
 
     if scheduler == "local":
         cluster = LocalCluster(
-            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=LOCAL_DASHBOARD,
         )
         return Client(cluster), cluster
     try:
