@@ -432,7 +432,8 @@ def _elbow(run: Run) -> Section:
     pngs = [p for p in files if p.suffix == ".png"]
     return Section(
         "Beyond the thesis (its future direction: agonists and antagonists). The seven elbow "
-        "muscles of OpenSim's arm26 (brachioradialis from Holzbaur et al. 2005), scaled to the "
+        "muscles of OpenSim's arm26 (brachioradialis from MoBL-ARMS, Saul et al. 2015, on Holzbaur "
+        "et al. 2005's geometry), scaled to the "
         "subject, share the inverse-dynamics elbow torque of the same motion and loads as the "
         "single-muscle analysis above, by static optimisation (minimum sum of squared "
         "activations, rigid tendon), with a reserve actuator of optimal torque "
