@@ -363,3 +363,47 @@ def test_local_cluster_listens_on_this_machine_only():
     finally:
         client.close()
         cluster.close()
+
+
+def _slow_chunk(*args, **kwargs):
+    """analyse_chunk, held back so that two runs' chunks are on the scheduler together."""
+    import time
+
+    from humanbody.spine.population import analyse_chunk
+
+    time.sleep(0.3)
+    return analyse_chunk(*args, **kwargs)
+
+
+def test_two_runs_on_one_scheduler_keep_their_own_subjects(cluster, tmp_path):
+    """Two runs at once on one scheduler (different seeds, the same chunk keys before): each
+    dataset holds its own plan's subjects."""
+    import threading
+
+    from humanbody.population import population_plan
+    from humanbody.reports.population import run_population
+
+    plans = {s: population_plan(300, seed=s) for s in (11, 12)}
+    errors = []
+
+    def go(seed):
+        try:
+            run_population(
+                plans[seed],
+                tmp_path / f"s{seed}",
+                scheduler=cluster.scheduler_address,
+                chunk=100,
+                task=_slow_chunk,
+            )
+        except Exception as err:  # reported below
+            errors.append(err)
+
+    threads = [threading.Thread(target=go, args=(s,)) for s in plans]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    for seed, plan in plans.items():
+        got = _dataset(tmp_path / f"s{seed}")
+        np.testing.assert_array_equal(got["height_m"], plan.draw().height)

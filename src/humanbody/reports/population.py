@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import time
+import uuid
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -104,7 +105,11 @@ def connect(scheduler: str, workers: int):
             host="127.0.0.1",
             dashboard_address=LOCAL_DASHBOARD,
         )
-        return Client(cluster), cluster
+        try:
+            return Client(cluster), cluster
+        except BaseException:
+            cluster.close()
+            raise
     try:
         return Client(scheduler, timeout=CONNECT_TIMEOUT_S), None
     except (OSError, TimeoutError, ValueError) as err:
@@ -238,6 +243,9 @@ def run_population(
         def subject(i: int) -> int:
             return i if planned else int(population.ids[i])  # type: ignore[union-attr]
 
+        # One key per run: Dask hands a second client that submits an existing key the first
+        # client's task, so two runs on one scheduler would otherwise share results.
+        run_id = uuid.uuid4().hex
         futures = {}
         for k, (a, b) in enumerate(bounds):
             if planned:
@@ -251,7 +259,7 @@ def run_population(
                     population.mass[a:b],  # type: ignore[union-attr]
                 )
             f = client.submit(
-                *args, retries=RETRIES, pure=False, key=f"humanbody-population-{k}-{a}"
+                *args, retries=RETRIES, pure=False, key=f"humanbody-population-{run_id}-{k}-{a}"
             )
             futures[f] = (k, a, b)
         failed: list[tuple[int, int, str]] = []
