@@ -233,3 +233,14 @@ def test_a_report_that_fails_leaves_no_dataset(tmp_path, monkeypatch):
     assert status == 1 and "No space left on device" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
     assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_no_report_writes_the_dataset_and_summary_only(tmp_path):
+    out = tmp_path / "pop.parquet"
+    status, stdout, err = run_main(
+        ["population", "--n", 40, "--workers", 1, "--no-report", "-o", out]
+    )
+    assert status == 0, err
+    assert "summary and figures" not in stdout
+    assert not (out / "_report").exists() and (out / "_summary.json").is_file()
+    assert pq.read_table(out, partitioning="hive").num_rows == 40

@@ -89,3 +89,19 @@ def test_builtin_motion_drives_the_absolute_angles(amplitudes):
     if amplitudes == (45.0, 45.0, 45.0):
         np.testing.assert_allclose(measured[:, 0], measured[:, 2], atol=1e-12)
         np.testing.assert_allclose(measured[:, 1], measured[:, 2], atol=1e-12)
+
+
+def test_cohort_refuses_a_joint_rotation_it_would_drop():
+    """The batch writes translations and inertias per subject: a chain whose spine joint has an
+    rpy (or another axis) than the first chain's is refused, not computed without it."""
+    import dataclasses
+
+    base = build_spine(ALL[0]())
+    joints = tuple(
+        dataclasses.replace(j, rpy=(0.0, 0.0, 0.1)) if j.name == SPINE_JOINTS[1] else j
+        for j in base.joints
+    )
+    tilted = dataclasses.replace(base, joints=joints)
+    motion = spine_motion((30.0, 20.0, 40.0), duration=0.05)
+    with pytest.raises(ValueError, match=f"joint {SPINE_JOINTS[1]} has rpy"):
+        analyse_cohort([base, tilted], motion)

@@ -146,6 +146,26 @@ def test_cross_check_fails_on_a_perturbed_result():
             cross_check(ids, sex, height, mass, r, motion)
 
 
+def test_cross_check_catches_forces_both_closed_forms_get_wrong(monkeypatch):
+    """Negative control: were the planar closed form (the pipeline's forces) wrong by the same
+    1e-7 as the fast path, the forces from Pinocchio's frame Jacobians still catch it."""
+    from humanbody.spine import planar
+
+    ids, sex, height, mass, motion, model, p = _small_case()
+    original = planar.PlanarChain.disturbing_forces
+
+    def wrong(self, q, tau, out=None):
+        got = original(self, q, tau, out=out)
+        got *= 1 + 1e-7
+        return got
+
+    monkeypatch.setattr(planar.PlanarChain, "disturbing_forces", wrong)
+    r = model.run(p)
+    r.forces_sjn[:] *= 1 + 1e-7
+    with pytest.raises(FastPathMismatch, match=r"subject 10: F1 \(frame Jacobians\)"):
+        cross_check(ids, sex, height, mass, r, motion)
+
+
 def test_cross_check_fails_on_perturbed_extremes():
     ids, sex, height, mass, motion, model, p = _small_case()
     ext = model.extremes(p)
@@ -170,3 +190,35 @@ def test_chunk_fails_loudly_when_the_fast_path_is_wrong(monkeypatch):
     sex, height, mass = _subjects(50, seed=5)
     with pytest.raises(FastPathMismatch, match=r"subject \d+: tau_rnea1 .* relative"):
         analyse_chunk(np.arange(50), sex, height, mass, duration=0.1)
+
+
+def test_chunk_refuses_a_non_finite_result_outside_the_sample(monkeypatch):
+    """A NaN for a subject the cross-check does not sample still fails the chunk, naming it."""
+    from humanbody.exceptions import NonFiniteResult
+    from humanbody.spine.population import analyse_chunk
+
+    original = fast.FastSpineModel.extremes
+
+    def nan_for_one(self, p, block=fast.BLOCK):
+        out = original(self, p, block)
+        out[7, 3] = np.nan  # subject 107: F2_max
+        return out
+
+    monkeypatch.setattr(fast.FastSpineModel, "extremes", nan_for_one)
+    ids = np.arange(100, 120)
+    height = np.linspace(1.6, 1.8, 20)
+    mass = np.linspace(60.0, 80.0, 20)
+    sex = np.array(["male"] * 20)
+    assert 7 not in fast.cross_check_sample(height, mass)
+    with pytest.raises(NonFiniteResult, match="subject 107: F2_max is nan"):
+        analyse_chunk(ids, sex, height, mass)
+
+
+def test_run_refuses_an_out_buffer_it_could_not_write_through():
+    """A non-contiguous ``out`` would make the reshaped views copies: refused, not lost."""
+    _, _, _, _, _, model, p = _small_case()
+    n, frames = len(p.masses), model.frames
+    good = np.empty((n, 9, frames))
+    np.testing.assert_array_equal(model.run(p, out=good).forces, model.run(p).forces)
+    with pytest.raises(ValueError, match="C-contiguous"):
+        model.run(p, out=np.empty((n, frames, 9)).transpose(0, 2, 1))

@@ -255,6 +255,8 @@ def _moment_arm_file(name: str) -> dict[str, npt.NDArray[np.float64]]:
     for col in rows[0]:
         if col.endswith("_moment_arm_m"):
             out[col.removesuffix("_moment_arm_m")] = np.array([float(r[col]) for r in rows])
+    for v in out.values():  # cached: one caller cannot change them for the others
+        v.flags.writeable = False
     return out
 
 

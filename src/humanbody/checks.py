@@ -1788,7 +1788,10 @@ def opensim_static_optimisation(
     force_labels = tuple(force.getColumnLabels().get(i) for i in range(1, 8))
     if force_labels != labels_out:
         raise ValueError(f"OpenSim's forces are of {force_labels}, not {labels_out}")
-    return labels_out, rows(act), rows(force)
+    act_rows, force_rows = rows(act), rows(force)
+    for v in (act_rows, force_rows):  # cached: read-only for every caller
+        v.flags.writeable = False
+    return labels_out, act_rows, force_rows
 
 
 @dataclass(frozen=True)

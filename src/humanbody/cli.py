@@ -588,14 +588,15 @@ def cmd_population(args: argparse.Namespace) -> int:
         workers=args.workers,
         chunk=args.chunk,
         overwrite=args.overwrite,
-        finish=write_population_report,  # inside the dataset before it is moved into place
+        # inside the dataset before it is moved into place
+        finish=None if args.no_report else write_population_report,
     )
     print(
         f"{run.written} of {run.n} subjects analysed on {run.workers} Dask worker(s) in "
         f"{run.seconds:.3g} s ({run.written / run.seconds:.4g} subjects/s); wrote "
         f"{_shown(args, str(args.output))}"
     )
-    if run.written:
+    if run.written and not args.no_report:
         report = Path(args.output) / "_report" / "report.md"
         print(f"summary and figures: {_shown(args, str(report))}")
     for first, last, reason in run.retried:
@@ -1211,6 +1212,13 @@ def _parser() -> argparse.ArgumentParser:
         type=int,
         default=defaults.POPULATION_CHUNK,
         help=f"subjects per task (default {defaults.POPULATION_CHUNK})",
+    )
+    pp.add_argument(
+        "--no-report",
+        action="store_true",
+        help="skip the summary report in OUT.parquet/_report/ (figures, surrogate at scale): it "
+        "reads the whole dataset, about 0.6 kB of memory a subject, where the analysis itself "
+        "stays flat",
     )
     pp.add_argument("--overwrite", action="store_true")
     pp.add_argument("-o", "--output", type=Path, required=True, metavar="OUT.parquet")

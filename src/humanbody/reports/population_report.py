@@ -45,7 +45,11 @@ def read_dataset(folder: str | Path) -> dict[str, npt.NDArray]:
     out: dict[str, npt.NDArray] = {}
     for name in data.schema.names:
         column = data.to_table(columns=[name]).column(0)
-        values = np.asarray(column.to_pylist(), dtype=str) if name == "sex" else column.to_numpy()
+        if name == "sex":  # the partition values: codes into its few labels, no str per row
+            enc = column.dictionary_encode().combine_chunks()
+            values = np.asarray(enc.dictionary.to_pylist(), dtype=str)[enc.indices.to_numpy()]
+        else:
+            values = column.to_numpy()
         out[name] = values[order]
     return out
 

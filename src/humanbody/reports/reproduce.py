@@ -387,13 +387,14 @@ CO_CONTRACTION = 0.1
 def _elbow(run: Run) -> Section:
     from humanbody.anthropometry import arm26_moment_arms_opensim, holzbaur_moment_arms_opensim
     from humanbody.builders.elbow import build_elbow
-    from humanbody.muscle.biceps import elbow_motion
+    from humanbody.muscle.biceps import ELBOW, elbow_motion
     from humanbody.muscle.elbow import EXTENSORS, FLEXORS, analyse_elbow, compare_moment_arms
     from humanbody.reports.elbow import write_elbow, write_forces
 
     single = run.results["muscle"]["thesis"]  # type: ignore[index]
     chain = build_elbow(run.subject)
-    start, end = np.degrees(single.motion.q[[0, -1], -1])
+    elbow = single.motion.joints.index(ELBOW)
+    start, end = np.degrees(single.motion.q[[0, -1], elbow])
     motion = elbow_motion(chain, float(start), float(end), duration=float(single.motion.t[-1]))
     kw = {
         "motion": motion,
@@ -428,7 +429,12 @@ def _elbow(run: Run) -> Section:
         )
     flex = [res.names.index(n) for n in FLEXORS]
     free = ~need & ~(np.abs(co.torque_reserve) > 0.01 * np.maximum(np.abs(co.torque_id), 1.0))
-    rise = (co.activations[free][:, flex] - res.activations[free][:, flex]).mean()
+    rise = (
+        f"rise by {(co.activations[free][:, flex] - res.activations[free][:, flex]).mean():.3f} "
+        "on average over the frames that need no reserve"
+        if free.any()
+        else "cannot be compared: every frame needs the reserve"
+    )
     pngs = [p for p in files if p.suffix == ".png"]
     return Section(
         "Beyond the thesis (its future direction: agonists and antagonists). The seven elbow "
@@ -448,7 +454,7 @@ def _elbow(run: Run) -> Section:
         f"- Muscles plus reserve equal the ID torque to "
         f"{np.abs(res.torque_muscles + res.torque_reserve - res.torque_id).max():.1g} N m.\n"
         f"- Co-contraction: with the three triceps held at {CO_CONTRACTION:g}, the flexors' "
-        f"activations rise by {rise:.3f} on average over the frames that need no reserve.\n\n"
+        f"activations {rise}.\n\n"
         + _table(
             [
                 "muscle",

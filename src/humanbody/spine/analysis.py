@@ -101,11 +101,18 @@ def _cohort_parameters(chains: list[Chain], names: list[str]) -> tuple[Array, Ar
     xx, xy, yy, xz, yz, zz], computed for the whole cohort at once in numpy.
     """
     xyz, mass, com, inertia = [], [], [], []
+    axes = {j.name: tuple(j.axis) for j in chains[0].joints}
     for chain in chains:
         joints = {j.name: j for j in chain.joints}
         links = {link.name: link for link in chain.links}
         for name in names:
             joint = joints[name]
+            if any(joint.rpy) or tuple(joint.axis) != axes[name]:
+                # Only the placements' translations and the inertias are written per subject.
+                raise ValueError(
+                    f"{chain.name}: joint {name} has rpy {joint.rpy} and axis {joint.axis}; "
+                    f"the cohort batch expects rpy 0 and the first chain's axis {axes[name]}"
+                )
             ine = links[joint.child].inertial
             xyz.append(joint.xyz)
             mass.append(ine.mass)

@@ -255,6 +255,17 @@ class FastSpineModel:
         """
         coef = _subject_coefficients(p)
         n, N = len(coef), self.frames
+        if out is not None and not (
+            out.dtype == np.float64
+            and out.flags.c_contiguous
+            and out.ndim == 3
+            and out.shape[1:] == (9, N)
+            and len(out) >= n
+        ):  # the products write through reshaped views: a copy would lose the results
+            raise ValueError(
+                f"out: expected a C-contiguous float64 array of shape (>= {n}, 9, {N}), "
+                f"got {out.dtype} {out.shape}"
+            )
         buf = np.empty((n, 9, N)) if out is None else out[:n]
         forces, tau, tau_rnea = buf[:, 0:3], buf[:, 3:6], buf[:, 6:9]
         k = 18 if np.any(coef[:, 12:]) else 12  # without springs their 6 coefficients are 0
@@ -319,6 +330,13 @@ def _rows(p: PlanarChain, rows: slice | npt.NDArray[np.int64]) -> PlanarChain:
     )
 
 
+#: The per-chunk cross-check recomputes the forces from Pinocchio's frame Jacobians at every
+#: this-many-th frame (and where each force peaks): 1,001 frames -> 21 + 6 solves a subject.
+JACOBIAN_STEP = 50
+#: The centre-of-mass frames whose forces the spine model reports, F1..F3.
+COM_FRAMES = ("trunk_com", "neck_com", "head_com")
+
+
 def cross_check_sample(height: Array, mass: Array, spread: int = CROSS_CHECK_SPREAD) -> Array:
     """Indices of the subjects a chunk checks: ``spread`` evenly spaced, and the shortest,
     tallest, lightest and heaviest (sorted, without repeats)."""
@@ -352,7 +370,9 @@ def cross_check(
 
     Each subject is built with ``build_spine`` and analysed with ``analyse_cohort`` (RNEA in
     Pinocchio, springs and forces from the chain's own parameters); every frame of the rigid-body
-    torques, the torques and the forces is compared, and, if given, ``extremes`` (S, 12) (the
+    torques, the torques and the forces is compared, the forces also against Pinocchio's frame
+    Jacobians (``dynamics.disturbing_forces_jacobian``, J^T F = tau) at every ``JACOBIAN_STEP``-th
+    frame and at each force's peaks, and, if given, ``extremes`` (S, 12) (the
     fast path's min and max of F1..F3, tau1..tau3, as ``FastSpineModel.extremes``) against the
     extremes of Pinocchio's.
 
@@ -366,6 +386,8 @@ def cross_check(
     import warnings
 
     from humanbody.builders.spine import build_spine
+    from humanbody.dynamics import disturbing_forces_jacobian
+    from humanbody.model import load_model
     from humanbody.spine.analysis import analyse_cohort
     from humanbody.warnings import OutsidePopulationWarning
 
@@ -382,18 +404,27 @@ def cross_check(
         ]
     results = analyse_cohort(chains, motion, threads=1)
     worst = 0.0
+    q = motion.q[:, [motion.joints.index(j) for j in SPINE_JOINTS]]
     for k, res in enumerate(results):
+        # The forces once more from Pinocchio's frame Jacobians (J^T F = tau, not the planar
+        # closed form), at every JACOBIAN_STEP-th frame and where each force peaks.
+        forces = fast.forces[k]  # (N, 3)
+        peaks = np.concatenate([np.argmin(forces, axis=0), np.argmax(forces, axis=0)])
+        at = np.unique(np.concatenate([np.arange(0, len(q), JACOBIAN_STEP), peaks]))
+        jac = disturbing_forces_jacobian(load_model(chains[k]), q[at], fast.tau[k][at], COM_FRAMES)
         for name, got, ref in (
             ("tau_rnea", fast.tau_rnea[k], res.tau_rnea),
             ("tau", fast.tau[k], res.tau),
             ("F", fast.forces[k], res.forces),
+            ("F{} (frame Jacobians)", forces[at], jac),
         ):
             rel = relative_difference(got, ref)
             worst = max(worst, float(np.max(rel)))
             bad = np.flatnonzero(~(rel <= rtol))  # NaN counts as a difference
             if bad.size:
                 i = int(bad[0])
-                raise FastPathMismatch(int(ids[k]), f"{name}{i + 1}", float(rel[i]), rtol)
+                label = name.format(i + 1) if "{}" in name else f"{name}{i + 1}"
+                raise FastPathMismatch(int(ids[k]), label, float(rel[i]), rtol)
         if extremes is None:
             continue
         data = np.concatenate([res.forces, res.tau], axis=1)  # (N, 6): F1..F3, tau1..tau3

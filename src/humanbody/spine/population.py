@@ -79,6 +79,13 @@ def analyse_chunk(
         checked, worst = ids[:0], 0.0
     else:
         raise ValueError(f"engine {engine!r}: expected one of {ENGINES}")
+    bad = np.argwhere(~np.isfinite(extremes))
+    if bad.size:  # every subject, not only the cross-checked sample
+        from humanbody.exceptions import NonFiniteResult
+
+        row, col = (int(x) for x in bad[0])
+        value = float(extremes[row, col])
+        raise NonFiniteResult(f"subject {int(ids[row])}", f"{EXTREME_COLUMNS[col]} is {value!r}")
     out: dict[str, npt.NDArray] = {
         "subject": ids,
         "sex": sex,
