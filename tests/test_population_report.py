@@ -73,23 +73,28 @@ def test_too_small_or_bad_inputs_are_refused():
 
 
 @pytest.fixture(scope="module")
-def dataset(tmp_path_factory):
+def cluster():
+    """A real in-process LocalCluster, passed to the command by its address."""
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(
+        n_workers=1,
+        threads_per_worker=1,
+        processes=False,
+        protocol="tcp",
+        host="127.0.0.1",
+        dashboard_address="127.0.0.1:0",
+    ) as c:
+        yield c
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory, cluster):
     """``humanbody population --n 600`` on a real LocalCluster passed by its address, with the
     11/5 protocol repeated 5 times instead of 50 (the rest as the command runs it)."""
     from humanbody.spine import surrogate_scale
 
     out = tmp_path_factory.mktemp("popreport") / "pop.parquet"
-    with (
-        distributed.LocalCluster(
-            n_workers=1,
-            threads_per_worker=1,
-            processes=False,
-            protocol="tcp",
-            host="127.0.0.1",
-            dashboard_address="127.0.0.1:0",
-        ) as cluster,
-        pytest.MonkeyPatch.context() as mp,
-    ):
+    with pytest.MonkeyPatch.context() as mp:
         mp.setattr(surrogate_scale, "DEFAULT_REPEATS", 5)
         address = cluster.scheduler_address
         argv = ["population", "--n", N, "--seed", 4, "--scheduler", address, "--analysis", "spine"]
@@ -217,7 +222,7 @@ def test_small_dataset_says_the_surrogate_is_skipped(dataset, tmp_path, monkeypa
     assert f"{N} subjects in this dataset of {N} asked" in text  # from _summary.json
 
 
-def test_a_report_that_fails_leaves_no_dataset(tmp_path, monkeypatch):
+def test_a_report_that_fails_leaves_no_dataset(tmp_path, monkeypatch, cluster):
     """The report is written inside the dataset before it is moved into place: a full disk while
     writing it leaves no output folder (and no temporary one), one line, exit 1."""
     import errno
@@ -229,16 +234,18 @@ def test_a_report_that_fails_leaves_no_dataset(tmp_path, monkeypatch):
 
     monkeypatch.setattr(population_report, "write_population_report", full)
     out = tmp_path / "pop.parquet"
-    status, _, err = run_main(["population", "--n", 50, "--workers", 1, "-o", out])
+    address = cluster.scheduler_address
+    status, _, err = run_main(["population", "--n", 50, "--scheduler", address, "-o", out])
     assert status == 1 and "No space left on device" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
     assert not out.exists() and list(tmp_path.iterdir()) == []
 
 
-def test_no_report_writes_the_dataset_and_summary_only(tmp_path):
+def test_no_report_writes_the_dataset_and_summary_only(tmp_path, cluster):
     out = tmp_path / "pop.parquet"
+    address = cluster.scheduler_address
     status, stdout, err = run_main(
-        ["population", "--n", 40, "--workers", 1, "--no-report", "-o", out]
+        ["population", "--n", 40, "--scheduler", address, "--no-report", "-o", out]
     )
     assert status == 0, err
     assert "summary and figures" not in stdout
