@@ -365,45 +365,30 @@ def test_local_cluster_listens_on_this_machine_only():
         cluster.close()
 
 
-def _slow_chunk(*args, **kwargs):
-    """analyse_chunk, held back so that two runs' chunks are on the scheduler together."""
-    import time
+def _someone_elses_chunk(*args, **kwargs):
+    """A chunk of another client's job: one subject, id -1."""
+    from humanbody.spine.population import COLUMNS
 
-    from humanbody.spine.population import analyse_chunk
+    return {c: np.array(["male"] if c == "sex" else [-1.0]) for c in COLUMNS} | {
+        "subject": np.array([-1]),
+        "cross_checked": np.array([], dtype=np.int64),
+        "cross_check_max": np.array([0.0]),
+    }
 
-    time.sleep(0.3)
-    return analyse_chunk(*args, **kwargs)
 
-
-def test_two_runs_on_one_scheduler_keep_their_own_subjects(cluster, tmp_path):
-    """Two runs at once on one scheduler (different seeds, the same chunk keys before): each
-    dataset holds its own plan's subjects."""
-    import threading
-
+def test_a_run_keeps_its_own_chunks_beside_another_clients(cluster, tmp_path):
+    """Another client on the same scheduler holds a finished task under the key the first chunk
+    of a run had before task keys carried a run id: the run still writes its own subjects (Dask
+    hands a client that submits an existing key the existing task)."""
     from humanbody.population import population_plan
     from humanbody.reports.population import run_population
 
-    plans = {s: population_plan(300, seed=s) for s in (11, 12)}
-    errors = []
-
-    def go(seed):
-        try:
-            run_population(
-                plans[seed],
-                tmp_path / f"s{seed}",
-                scheduler=cluster.scheduler_address,
-                chunk=100,
-                task=_slow_chunk,
-            )
-        except Exception as err:  # reported below
-            errors.append(err)
-
-    threads = [threading.Thread(target=go, args=(s,)) for s in plans]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert not errors
-    for seed, plan in plans.items():
-        got = _dataset(tmp_path / f"s{seed}")
+    with distributed.Client(cluster.scheduler_address, set_as_default=False) as other:
+        held = other.submit(_someone_elses_chunk, key="humanbody-population-0-0", pure=False)
+        held.result()
+        plan = population_plan(300, seed=11)
+        run_population(plan, tmp_path / "pop", scheduler=cluster.scheduler_address, chunk=100)
+        got = _dataset(tmp_path / "pop")
+        assert got["subject"].tolist() == list(range(300))
         np.testing.assert_array_equal(got["height_m"], plan.draw().height)
+        del held
