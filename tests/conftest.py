@@ -70,3 +70,19 @@ def surrogate_fitted_once(surrogate_fit, monkeypatch):
     monkeypatch.setattr(surrogate, "fit_surrogate", fit)
     monkeypatch.setattr(humanbody, "fit_surrogate", fit)
     return fit
+
+
+@pytest.fixture(scope="session")
+def dask_cluster():
+    """A real Dask LocalCluster (two in-process workers, tcp on 127.0.0.1), started once for the
+    session and passed to commands by its address."""
+    distributed = pytest.importorskip("dask.distributed")
+    with distributed.LocalCluster(
+        n_workers=2,
+        threads_per_worker=1,
+        processes=False,
+        protocol="tcp",
+        host="127.0.0.1",
+        dashboard_address="127.0.0.1:0",
+    ) as c:
+        yield c

@@ -30,17 +30,9 @@ GOOD = (
 
 
 @pytest.fixture(scope="module")
-def cluster():
-    """A real Dask LocalCluster (in-process workers), passed to the command by its address."""
-    with distributed.LocalCluster(
-        n_workers=2,
-        threads_per_worker=1,
-        processes=False,
-        protocol="tcp",
-        host="127.0.0.1",
-        dashboard_address="127.0.0.1:0",
-    ) as c:
-        yield c
+def cluster(dask_cluster):
+    """The session's Dask cluster (tests/conftest.py)."""
+    return dask_cluster
 
 
 def test_sampler_is_seeded_and_matches_the_table():

@@ -73,18 +73,9 @@ def test_too_small_or_bad_inputs_are_refused():
 
 
 @pytest.fixture(scope="module")
-def cluster():
-    """A real in-process LocalCluster, passed to the command by its address."""
-    distributed = pytest.importorskip("distributed")
-    with distributed.LocalCluster(
-        n_workers=1,
-        threads_per_worker=1,
-        processes=False,
-        protocol="tcp",
-        host="127.0.0.1",
-        dashboard_address="127.0.0.1:0",
-    ) as c:
-        yield c
+def cluster(dask_cluster):
+    """The session's Dask cluster (tests/conftest.py)."""
+    return dask_cluster
 
 
 @pytest.fixture(scope="module")
