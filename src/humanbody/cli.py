@@ -632,12 +632,11 @@ def cmd_surrogate(args: argparse.Namespace) -> int:
 
 
 def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
-    from humanbody.anthropometry import arm26_moment_arms_opensim, holzbaur_moment_arms_opensim
     from humanbody.builders.elbow import build_elbow
     from humanbody.model import load_model
     from humanbody.motion import motion_from_trajectory
     from humanbody.muscle.biceps import ELBOW, elbow_motion
-    from humanbody.muscle.elbow import analyse_elbow, compare_moment_arms
+    from humanbody.muscle.elbow import analyse_elbow, compare_with_published
     from humanbody.reports.elbow import write_elbow
     from humanbody.subject import Subject
 
@@ -679,10 +678,7 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
         chain=chain,
         reserve=args.reserve,
     )
-    comparison = compare_moment_arms(
-        chain, {"arm26": arm26_moment_arms_opensim(), "holzbaur": holzbaur_moment_arms_opensim()}
-    )
-    write_elbow(res, args.output, comparison)
+    write_elbow(res, args.output, compare_with_published(chain))
     peak = res.forces.max(axis=0)
     print(
         f"elbow muscles ({res.tendon} tendon): peak ID torque {res.torque_id.max():.2f} N m, "
@@ -700,7 +696,7 @@ def _reserve_summary(res) -> str:
     """What the reserve actuator carried, for the one-line summary ('' without one)."""
     if res.reserve is None:
         return ""
-    share = np.abs(res.torque_reserve) > 0.01 * np.maximum(np.abs(res.torque_id), 1.0)
+    share = res.reserve_needed()
     return (
         f"; reserve ({res.reserve:g} N m) up to {np.abs(res.torque_reserve).max():.3g} N m, "
         f"above 1 % of the ID torque at {int(share.sum())} of {len(share)} frames"

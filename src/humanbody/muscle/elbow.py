@@ -329,6 +329,13 @@ class ElbowResult:
     def names(self) -> tuple[str, ...]:
         return tuple(m.name for m in self.muscles)
 
+    def reserve_needed(self, share: float = 0.01) -> Array:
+        """(N,) frames where the reserve gives more than ``share`` of the ID torque (of 1 N m
+        where the torque is smaller); all False without a reserve."""
+        if self.torque_reserve is None:
+            return np.zeros(len(self.torque_id), dtype=bool)
+        return np.abs(self.torque_reserve) > share * np.maximum(np.abs(self.torque_id), 1.0)
+
 
 def analyse_elbow(
     subject: Subject,
@@ -475,6 +482,15 @@ class MomentArmComparison:
         return {
             n: float(d[:, i].max()) for i, n in enumerate(self.names) if np.isfinite(d[:, i]).all()
         }
+
+
+def compare_with_published(chain: Chain) -> MomentArmComparison:
+    """``compare_moment_arms`` against OpenSim's arm26 and MoBL-ARMS (Holzbaur's geometry)."""
+    from humanbody.anthropometry import arm26_moment_arms_opensim, holzbaur_moment_arms_opensim
+
+    return compare_moment_arms(
+        chain, {"arm26": arm26_moment_arms_opensim(), "holzbaur": holzbaur_moment_arms_opensim()}
+    )
 
 
 def compare_moment_arms(

@@ -385,10 +385,9 @@ CO_CONTRACTION = 0.1
 
 
 def _elbow(run: Run) -> Section:
-    from humanbody.anthropometry import arm26_moment_arms_opensim, holzbaur_moment_arms_opensim
     from humanbody.builders.elbow import build_elbow
     from humanbody.muscle.biceps import ELBOW, elbow_motion
-    from humanbody.muscle.elbow import EXTENSORS, FLEXORS, analyse_elbow, compare_moment_arms
+    from humanbody.muscle.elbow import EXTENSORS, FLEXORS, analyse_elbow, compare_with_published
     from humanbody.reports.elbow import write_elbow, write_forces
 
     single = run.results["muscle"]["thesis"]  # type: ignore[index]
@@ -407,12 +406,9 @@ def _elbow(run: Run) -> Section:
     co = analyse_elbow(run.subject, co_contraction=dict.fromkeys(EXTENSORS, CO_CONTRACTION), **kw)
     run.results["elbow"] = res
     folder = run.out / "elbow"
-    comparison = compare_moment_arms(
-        chain, {"arm26": arm26_moment_arms_opensim(), "holzbaur": holzbaur_moment_arms_opensim()}
-    )
-    files = write_elbow(res, folder, comparison)
+    files = write_elbow(res, folder, compare_with_published(chain))
     files.append(write_forces(co, folder / "forces_co_contraction.csv"))
-    need = np.abs(res.torque_reserve) > 0.01 * np.maximum(np.abs(res.torque_id), 1.0)
+    need = res.reserve_needed()
     short = res.torque_id - res.capacity_flexion
     rows = []
     for i, name in enumerate(res.names):
@@ -428,7 +424,7 @@ def _elbow(run: Run) -> Section:
             ]
         )
     flex = [res.names.index(n) for n in FLEXORS]
-    free = ~need & ~(np.abs(co.torque_reserve) > 0.01 * np.maximum(np.abs(co.torque_id), 1.0))
+    free = ~need & ~co.reserve_needed()
     rise = (
         f"rise by {(co.activations[free][:, flex] - res.activations[free][:, flex]).mean():.3f} "
         "on average over the frames that need no reserve"
