@@ -72,10 +72,11 @@ def surrogate_fitted_once(surrogate_fit, monkeypatch):
     return fit
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def dask_cluster():
-    """A real Dask LocalCluster (two in-process workers, tcp on 127.0.0.1), started once for the
-    session and passed to commands by its address."""
+    """A real Dask LocalCluster (two in-process workers, tcp on 127.0.0.1), one per test module
+    that asks for it (closed after the module: its threads would slow the tests after it), passed
+    to commands by its address."""
     distributed = pytest.importorskip("dask.distributed")
     with distributed.LocalCluster(
         n_workers=2,
