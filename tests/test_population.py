@@ -384,3 +384,18 @@ def test_a_run_keeps_its_own_chunks_beside_another_clients(cluster, tmp_path):
         assert got["subject"].tolist() == list(range(300))
         np.testing.assert_array_equal(got["height_m"], plan.draw().height)
         del held
+
+
+def test_overwrite_keeps_a_distribution_table_inside_the_output(cluster, tmp_path):
+    """--overwrite replaces a folder population wrote, but not when it holds the --distribution
+    table the run reads: refused in one line, the table kept."""
+    out = tmp_path / "pop.parquet"
+    address = cluster.scheduler_address
+    argv = ["population", "--n", 20, "--scheduler", address, "--no-report", "-o", out]
+    status, _, err = run_main(argv)
+    assert status == 0, err
+    table = out / "mine.csv"
+    table.write_text(GOOD)
+    result = run_main([*argv, "--distribution", table, "--overwrite"])
+    assert_bad_input(result, str(table.name))
+    assert table.read_text() == GOOD

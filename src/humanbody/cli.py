@@ -561,7 +561,7 @@ def cmd_population(args: argparse.Namespace) -> int:
         raise UsageError(f"--workers {args.workers}: expected an integer >= 1")
     if args.chunk < 1:
         raise UsageError(f"--chunk {args.chunk}: expected an integer >= 1 subjects per task")
-    check_output_dir(args.output, overwrite=args.overwrite)
+    check_output_dir(args.output, overwrite=args.overwrite, inputs=_inputs(args))
     ancestor = Path(args.output).resolve()
     while not ancestor.exists():
         ancestor = ancestor.parent
@@ -1421,7 +1421,7 @@ FILE_OUTPUTS = {
 }
 #: Commands whose output is a folder (written into a fresh folder that is swapped in at the end).
 FOLDER_OUTPUTS = frozenset({"cases", "spine-forces", "surrogate", "muscle", "fem", "reproduce"})
-_INPUTS = ("urdf", "angles", "cohort", "loads", "markers", "marker_set")
+_INPUTS = ("urdf", "angles", "cohort", "loads", "markers", "marker_set", "distribution")
 
 
 def _inputs(args: argparse.Namespace) -> list[Path]:
