@@ -12,7 +12,7 @@ import pytest
 from humanbody.builders import BUILDERS
 from humanbody.constants import DEFAULT_SUBJECT
 from humanbody.dynamics import spring_torques
-from humanbody.export import MuscleExport, export, to_mjcf
+from humanbody.export import MuscleExport, export, mujoco_tendon_jacobian, to_mjcf
 from humanbody.model import load_model
 from humanbody.muscle.biceps import muscle_exports
 from humanbody.muscle.path import muscle_path, path_kinematics
@@ -190,7 +190,7 @@ def _mujoco_paths(robot, m, d, q):
         _set_state(robot, m, d, q[k], 0 * q[k], 0 * q[k])
         mujoco.mj_fwdPosition(m, d)
         lengths[k] = d.ten_length
-        jac = d.ten_J.reshape(m.ntendon, m.nv)
+        jac = mujoco_tendon_jacobian(m, d)
         for name in _joints(robot):
             j = robot.model.joints[robot.model.getJointId(name)]
             arms[k, :, j.idx_v] = -jac[:, m.joint(name).dofadr[0]]  # MuJoCo: dl/dq; ours -dl/dq

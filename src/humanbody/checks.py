@@ -2055,7 +2055,7 @@ def mjcf_elbow_paths_vs_ours(
     import mujoco
 
     from humanbody.builders.elbow import build_elbow
-    from humanbody.export import to_mjcf
+    from humanbody.export import mujoco_tendon_jacobian, to_mjcf
     from humanbody.muscle.biceps import muscle_exports
     from humanbody.muscle.path import muscle_path
 
@@ -2098,7 +2098,7 @@ def mjcf_elbow_paths_vs_ours(
                 theirs = d.actuator_length[actuators]
                 worst = max(worst, float(np.abs(theirs - length[k]).max()))
             else:
-                jac = d.ten_J.reshape(m.ntendon, m.nv)[tendons]
+                jac = mujoco_tendon_jacobian(m, d)[tendons]
                 for _, dof, j in dofs:
                     worst = max(worst, float(np.abs(-jac[:, dof] - arms[k, :, j.idx_v]).max()))
     return worst

@@ -453,6 +453,33 @@ def to_mjcf(
     return _text(mjcf_element(source, muscles))
 
 
+def mujoco_tendon_jacobian(model: Any, data: Any) -> Array:
+    """MuJoCo's tendon Jacobian dl/dq as a dense ``(ntendon, nv)`` array, after a position stage.
+
+    MuJoCo 4.1 and newer store ``MjData.ten_J`` sparse, its structure in ``MjModel.ten_J_rownnz``,
+    ``ten_J_rowadr`` and ``ten_J_colind``; MuJoCo 3 stores it dense, or sparse with the structure
+    in ``MjData`` when the model is sparse. Each is read through MuJoCo's own
+    ``mju_sparse2dense``, so dense and sparse builds give the same array.
+    """
+    import mujoco
+
+    shape = (model.ntendon, model.nv)
+    for holder in (model, data):  # MuJoCo >= 4.1: model; MuJoCo 3, sparse models: data
+        if hasattr(holder, "ten_J_rownnz") and not (
+            holder is data and not mujoco.mj_isSparse(model)
+        ):
+            dense = np.zeros(shape)
+            mujoco.mju_sparse2dense(
+                dense,
+                np.asarray(data.ten_J, dtype=float),
+                np.asarray(holder.ten_J_rownnz, dtype=np.int32),
+                np.asarray(holder.ten_J_rowadr, dtype=np.int32),
+                np.asarray(holder.ten_J_colind, dtype=np.int32),
+            )
+            return dense
+    return np.asarray(data.ten_J, dtype=float).reshape(shape).copy()
+
+
 def _text(element: ET.Element, header: str | None = None) -> str:
     ET.indent(element, space="  ")
     comment = f"<!-- {header} -->\n" if header else ""
