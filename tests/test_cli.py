@@ -354,11 +354,14 @@ def test_verify_skips_a_check_whose_engine_is_missing(monkeypatch):
     real = next(c for c in REGISTRY if c.name.startswith("printed thesis matrices"))
 
     def needs_engine(perturb):
-        raise ModuleNotFoundError("No module named 'an_engine'", name="an_engine")
+        raise ModuleNotFoundError("No module named 'mujoco'", name="mujoco")
 
     missing = dataclasses.replace(real, name="needs an engine", measure=needs_engine)
     monkeypatch.setattr(humanbody.verify, "run_checks", _registry_of(real, missing))
     status, out, _ = run_main(["verify"])
     assert status == 0
-    assert "skipped (an_engine is not installed)" in out
-    assert out.strip().splitlines()[-1] == "1 passed, 0 failed, 1 skipped"
+    assert "skipped (mujoco is not installed)" in out
+    assert out.strip().splitlines()[-1] == (
+        "1 passed, 0 failed, 1 skipped (mujoco not installed; "
+        "pip install 'humanbody[engines]' runs them)"
+    )

@@ -209,6 +209,39 @@ def test_init_system_logs_nothing_but_info(kind, tmp_path, capfd):
     assert "[warning]" not in out + err and "[error]" not in out + err, out + err
 
 
+def _element_paths(path):
+    import xml.etree.ElementTree as ET
+
+    out = set()
+
+    def walk(e, at):
+        here = f"{at}/{e.tag}@{e.get('name', '')}"
+        out.add(here)
+        for c in e:
+            walk(c, here)
+
+    walk(ET.parse(path).getroot(), "")
+    return out
+
+
+@pytest.mark.parametrize("kind", ["elbow", "spine"])
+def test_written_at_the_loading_opensims_own_document_version(kind, tmp_path, capfd):
+    """OpenSim loads the export without "Updating Model file": its Version is the one this
+    OpenSim writes itself, and OpenSim writes back the same elements."""
+    import xml.etree.ElementTree as ET
+
+    osim.Model().printToXML(str(tmp_path / "empty.osim"))
+    theirs = ET.parse(tmp_path / "empty.osim").getroot().get("Version")
+    robot = _robot(kind, DEFAULT_SUBJECT)
+    capfd.readouterr()
+    _opensim(robot, tmp_path)
+    out, err = capfd.readouterr()
+    assert "Updating Model file" not in out + err, out + err
+    assert ET.parse(tmp_path / "model.osim").getroot().get("Version") == theirs
+    osim.Model(str(tmp_path / "model.osim")).printToXML(str(tmp_path / "back.osim"))
+    assert _element_paths(tmp_path / "back.osim") == _element_paths(tmp_path / "model.osim")
+
+
 def _elbow_osim(chain, tmp_path, names=None):
     robot = load_model(chain)
     exports = muscle_exports(robot.metadata)

@@ -49,7 +49,7 @@ def test_reproduce_exits_0_and_reports_no_failed_check(run):
     """The run succeeds and every cross-check it ran passes."""
     (status, stdout, stderr), _ = run
     assert status == 0, stderr[-2000:]
-    assert "0 cross-checks failed" in stdout
+    assert "cross-checks: 1 passed, 0 failed" in stdout
 
 
 def test_report_links_resolve_and_cover_every_analysis(run):

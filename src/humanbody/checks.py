@@ -1213,12 +1213,13 @@ def osim_vs_pinocchio(
     import tempfile
     from pathlib import Path
 
-    import opensim as osim
-
     from humanbody.export import to_osim
+    from humanbody.extras import import_opensim
     from humanbody.files import write_text
     from humanbody.muscle.biceps import muscle_exports
     from humanbody.muscle.path import path_kinematics
+
+    osim = import_opensim()
 
     worst = 0.0
     for subject, table in subjects:
@@ -1448,13 +1449,14 @@ def osim_muscle_force_vs_ours(
     import tempfile
     from pathlib import Path
 
-    import opensim as osim
-
     from humanbody.export import to_osim
+    from humanbody.extras import import_opensim
     from humanbody.files import write_text
     from humanbody.muscle.biceps import biceps_parameters_for, muscle_exports
     from humanbody.muscle.hill import muscle_state
     from humanbody.muscle.path import path_kinematics
+
+    osim = import_opensim()
 
     worst = 0.0
     for subject, table in subjects:
@@ -1560,11 +1562,12 @@ def _elbow_osim_model(chain: Chain, robot: RobotModel, names: Sequence[str]) -> 
     import tempfile
     from pathlib import Path
 
-    import opensim as osim
-
     from humanbody.export import to_osim
+    from humanbody.extras import import_opensim
     from humanbody.files import write_text
     from humanbody.muscle.biceps import muscle_exports
+
+    osim = import_opensim()
 
     exports = {k: v for k, v in muscle_exports(robot.metadata).items() if k in names}
     with tempfile.TemporaryDirectory() as tmp:
@@ -1726,9 +1729,10 @@ def opensim_static_optimisation(
     our exact states (q and u at 1000 Hz; OpenSim splines u for the target acceleration).
     Returns the muscle names, the activations and the forces (``ForceReporter``) at the
     case's frames."""
-    import opensim as osim
-
     from humanbody.builders.elbow import ELBOW_MUSCLES
+    from humanbody.extras import import_opensim
+
+    osim = import_opensim()
 
     case = elbow_so_case(subject, table)
     robot = load_model(case.loaded)

@@ -846,6 +846,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
     from humanbody.reports.reproduce import reproduce
     from humanbody.subject import Subject
+    from humanbody.verify import summary
 
     if (args.height is None) != (args.mass is None):
         raise UsageError("--height and --mass go together")
@@ -856,10 +857,11 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     )
     start = time.perf_counter()
     kwargs = {} if subject is None else {"subject": subject}
-    report, failed = reproduce(args.output, cohort=args.cohort, progress=_tty(), **kwargs)
+    report, rows = reproduce(args.output, cohort=args.cohort, progress=_tty(), **kwargs)
+    failed = [r.name for r in rows if r.failed]
     print(
         f"wrote {_shown(args, str(report))} in {time.perf_counter() - start:.1f} s; "
-        f"{len(failed)} cross-checks failed{': ' + ', '.join(failed) if failed else ''}"
+        f"cross-checks: {summary(rows)}{': failed ' + ', '.join(failed) if failed else ''}"
     )
     return 1 if failed else 0
 
@@ -911,17 +913,12 @@ def cmd_fem(args: argparse.Namespace) -> int:
 
 
 def cmd_verify(args: argparse.Namespace) -> int:
-    from humanbody.verify import format_table, run_checks
+    from humanbody.verify import format_table, run_checks, summary
 
     rows = run_checks()
     print(format_table(rows))
-    failed = [r for r in rows if r.failed]
-    skipped = [r for r in rows if r.skipped]
-    print(
-        f"{len(rows) - len(failed) - len(skipped)} passed, {len(failed)} failed"
-        + (f", {len(skipped)} skipped" if skipped else "")
-    )
-    return 1 if failed else 0
+    print(summary(rows))
+    return 1 if any(r.failed for r in rows) else 0
 
 
 def cmd_regenerate(args: argparse.Namespace) -> int:
@@ -1541,6 +1538,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         return status
     except HumanbodyError as e:
         print(f"humanbody {args.command}: error: {_shown(args, str(e))}", file=sys.stderr)
+        return 2
+    except ModuleNotFoundError as e:  # an optional extra (dask, ezc3d, ...) is not installed
+        from humanbody.extras import missing_extra
+
+        missing = missing_extra(e, args.command)
+        if missing is None:
+            raise
+        print(f"humanbody {args.command}: error: {missing}", file=sys.stderr)
         return 2
     except OSError as e:  # the machine, not the input: a full disk, a vanished folder
         where = f"{e.filename}: " if e.filename else ""

@@ -207,3 +207,20 @@ class FastPathMismatch(HumanbodyError, ArithmeticError):
             f"subject {subject}: {quantity} of the closed-form fast path differs from Pinocchio's "
             f"RNEA pipeline by {relative:.3g} relative; expected <= {tolerance:g}"
         )
+
+
+class MissingExtra(HumanbodyError, ModuleNotFoundError):
+    """An optional dependency that the work needs is not installed.
+
+    Attributes:
+        module: The module that could not be imported (``dask``, ``ezc3d``, ...).
+        extra: The ``humanbody`` extra that installs it (``population``, ``lab``, ``engines``).
+        needed_for: What needs it, as the user asked for it (``population``, ``reading C3D``).
+    """
+
+    def __init__(self, module: str, extra: str, needed_for: str) -> None:
+        self.module, self.extra, self.needed_for = module, extra, needed_for
+        super().__init__(
+            f"{module} is not installed; {needed_for} needs it: pip install 'humanbody[{extra}]'",
+            name=module,
+        )

@@ -654,6 +654,12 @@ def _wrap_cylinder(
     return name
 
 
+#: The ``<OpenSimDocument Version>`` written: OpenSim 4.6's own (``Model.printToXML``), the release
+#: the tests load the exports with, so it reads them without updating them. Our elements are
+#: those OpenSim 4.6 writes back for the same model (tested: ``tests/test_export_osim.py``).
+OSIM_DOCUMENT_VERSION = "40600"
+
+
 def osim_element(
     source: str | Path | Chain | RobotModel,
     muscles: dict[str, MuscleExport] | None = None,
@@ -685,7 +691,7 @@ def osim_element(
         if j.type not in ("revolute", "continuous", "fixed"):
             raise ExportError(robot.source, f"joint {j.name}", f"type {j.type}")
     urdf.warn_plain("OpenSim")
-    doc = ET.Element("OpenSimDocument", Version="40000")
+    doc = ET.Element("OpenSimDocument", Version=OSIM_DOCUMENT_VERSION)
     model = _sub(doc, "Model", name=urdf.name)
     _sub(model, "gravity", "0 0 -9.81")
     ground = _sub(model, "Ground", name="ground")

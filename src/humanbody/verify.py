@@ -34,6 +34,7 @@ from humanbody.checks import (
     spine_rnea_vs_closed_form,
     total_mass_vs_subject,
 )
+from humanbody.extras import EXTRAS, missing_extra
 
 __all__ = [
     "DOCUMENTED_DEVIATIONS",
@@ -59,6 +60,7 @@ __all__ = [
     "spine_com_vs_closed_form",
     "spine_forces_vs_jacobians",
     "spine_rnea_vs_closed_form",
+    "summary",
     "total_mass_vs_subject",
 ]
 
@@ -110,7 +112,10 @@ def run_checks(
         try:
             value, skipped = c.run(), ""
         except ModuleNotFoundError as e:  # an optional engine (mujoco) is not installed
-            value, skipped = float("nan"), f"{e.name} is not installed"
+            missing = missing_extra(e, c.name)
+            if missing is None:
+                raise
+            value, skipped = float("nan"), f"{missing.module} is not installed"
         rows.append(
             Check(c.name, value, c.tolerance, c.unit, c.reference, c.tolerance_source, skipped)
         )
@@ -129,3 +134,20 @@ def format_table(rows: list[Check]) -> str:
             f"{r.verdict}"
         )
     return "\n".join(lines)
+
+
+def summary(rows: list[Check]) -> str:
+    """``N passed, M failed`` and, where checks were skipped, how many and which extra runs them:
+    a skipped check is neither passed nor failed."""
+    failed = sum(r.failed for r in rows)
+    skipped = [r for r in rows if r.skipped]
+    line = f"{len(rows) - failed - len(skipped)} passed, {failed} failed"
+    if skipped:
+        modules = sorted({r.skipped.split()[0] for r in skipped})
+        extras = sorted({EXTRAS.get(m, m) for m in modules})
+        install = " ".join(f"'humanbody[{x}]'" for x in extras)
+        line += (
+            f", {len(skipped)} skipped ({', '.join(modules)} not installed; "
+            f"pip install {install} runs them)"
+        )
+    return line

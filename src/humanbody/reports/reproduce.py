@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -24,6 +25,9 @@ from humanbody.builders import BUILDERS
 from humanbody.constants import DEFAULT_SUBJECT
 from humanbody.files import write_text
 from humanbody.subject import Subject
+
+if TYPE_CHECKING:
+    from humanbody.verify import Check
 
 #: How the report names a distribution.
 _LABELS = {"pin": "Pinocchio (pin)"}
@@ -139,20 +143,37 @@ def _models(run: Run) -> Section:
 def _verify(run: Run) -> Section:
     from humanbody.files import write_rows
     from humanbody.thesis.matrices import audit
-    from humanbody.verify import format_table, run_checks
+    from humanbody.verify import format_table, run_checks, summary
 
     rows = run_checks()
     run.results["verify"] = rows
     csv_path = write_rows(
         run.out / "verify.csv",
-        ["check", "max_discrepancy", "unit", "tolerance", "pass", "reference", "tolerance_source"],
         [
-            [r.name, r.discrepancy, r.unit, r.tolerance, r.passed, r.reference, r.tolerance_source]
+            "check",
+            "max_discrepancy",
+            "unit",
+            "tolerance",
+            "pass",
+            "skipped",
+            "reference",
+            "tolerance_source",
+        ],
+        [
+            [
+                r.name,
+                r.discrepancy,
+                r.unit,
+                r.tolerance,
+                r.passed,
+                r.skipped,
+                r.reference,
+                r.tolerance_source,
+            ]
             for r in rows
         ],
     )
     txt = write_text(run.out / "verify.txt", format_table(rows) + "\n")
-    failed = sum(r.failed for r in rows)
     table = _table(
         ["check", "max discrepancy", "tolerance", "pass"],
         [
@@ -167,7 +188,7 @@ def _verify(run: Run) -> Section:
     )
     printed = [[c.equation, "; ".join(c.problems)] for c in audit() if not c.proper]
     return Section(
-        f"{len(rows) - failed} passed, {failed} failed.\n\n{table}"
+        f"{summary(rows)}.\n\n{table}"
         "\n\nPrinted thesis matrices that are not proper rigid transforms "
         "(found by `humanbody.thesis.matrices.audit`):\n\n"
         + _table(["equation", "problem"], printed),
@@ -634,11 +655,12 @@ def reproduce(
     subject: Subject = DEFAULT_SUBJECT,
     cohort: str | Path | None = None,
     progress: bool = False,
-) -> tuple[Path, list[str]]:
+) -> tuple[Path, list[Check]]:
     """Run every step into ``outdir`` and write ``report.md``.
 
     Returns:
-        The report's path and the names of the cross-checks that failed (none, normally).
+        The report's path and the rows of the cross-checks (``humanbody.verify.Check``: passed,
+        failed (none, normally) or skipped for want of an optional engine).
 
     Raises:
         HumanbodyError: Bad input (cohort file, subject).
@@ -669,8 +691,7 @@ def reproduce(
         timings[step.key] = time.perf_counter() - start
     report = out / "report.md"
     write_text(report, render(run, sections, timings))
-    failed = [r.name for r in run.results["verify"] if r.failed]  # type: ignore[attr-defined]
-    return report, failed
+    return report, run.results["verify"]  # type: ignore[return-value]
 
 
 def render(run: Run, sections: dict[str, Section], timings: dict[str, float]) -> str:
