@@ -54,4 +54,3 @@ def import_opensim() -> Any:
         opensim.Logger.setLevelString("Warn")
         _OPENSIM_QUIET = True
     return opensim
-
