@@ -386,6 +386,65 @@ def test_a_run_keeps_its_own_chunks_beside_another_clients(cluster, tmp_path):
         del held
 
 
+STAGES = (
+    r"connected to scheduler tcp://127\.0\.0\.1:\d+ \(2 workers\)",
+    r"analysing 30 subjects in 3 chunks\.\.\.",
+    r"analysed 30 of 30 subjects in \d+\.\d s",
+    r"writing the summary report\.\.\.",
+    r"wrote the summary report in \d+\.\d s",
+)
+
+
+def _population_main(capsys, argv):
+    """``humanbody population ARGV`` in this process: (status, stdout lines, stderr lines)."""
+    from humanbody.cli import main
+
+    status = main([str(a) for a in ["population", *argv]])
+    out, err = capsys.readouterr()
+    return status, out.splitlines(), err.splitlines()
+
+
+def test_population_states_each_stage_on_stderr(cluster, tmp_path, capsys, monkeypatch):
+    """One stderr line a stage, in order, off a terminal too (no bar there); stdout holds only
+    the result lines. The report itself is stubbed: its stage lines are the CLI's."""
+    import re
+
+    from humanbody.reports import population_report
+
+    monkeypatch.setattr(population_report, "write_population_report", lambda folder: [])
+    out = tmp_path / "pop.parquet"
+    argv = ["--n", 30, "--chunk", 10, "--scheduler", cluster.scheduler_address, "-o", out]
+    status, stdout, err = _population_main(capsys, argv)
+    assert status == 0, err
+    assert len(err) == len(STAGES), err
+    for line, pattern in zip(err, STAGES, strict=True):
+        assert re.fullmatch(pattern, line), (line, pattern)
+    assert len(stdout) == 2, stdout
+    assert re.fullmatch(
+        rf"30 of 30 subjects analysed on 2 Dask worker\(s\) in \S+ s \(\S+ subjects/s\); "
+        rf"wrote {re.escape(str(out))}",
+        stdout[0],
+    )
+    assert stdout[1] == f"summary and figures: {out / '_report' / 'report.md'}"
+
+
+def test_population_shows_a_bar_on_a_terminal_only(cluster, tmp_path, capsys, monkeypatch):
+    """On a terminal the chunks' progress is a tqdm bar on stderr, cleared when done; the
+    stage lines are the same, and stdout is not touched."""
+    from humanbody import cli
+
+    monkeypatch.setattr(cli, "_tty", lambda: True)
+    out = tmp_path / "pop.parquet"
+    argv = ["--n", 20, "--chunk", 10, "--scheduler", cluster.scheduler_address, "--no-report"]
+    status, stdout, err = _population_main(capsys, [*argv, "-o", out])
+    assert status == 0, err
+    bar = [line for line in err if line.startswith("analysing:")]  # splitlines cuts at \r
+    assert bar and "/20 [" in bar[0] and "subject/s" in bar[0], err
+    stages = [line for line in err if line.startswith(("connected ", "analysing ", "analysed "))]
+    assert [line.split(" ")[0] for line in stages] == ["connected", "analysing", "analysed"], err
+    assert len(stdout) == 1 and stdout[0].startswith("20 of 20 subjects analysed"), stdout
+
+
 def test_overwrite_keeps_a_distribution_table_inside_the_output(cluster, tmp_path):
     """--overwrite replaces a folder population wrote, but not when it holds the --distribution
     table the run reads: refused in one line, the table kept."""

@@ -106,6 +106,9 @@ def test_command_writes_the_report_beside_a_readable_dataset(dataset):
     (status, stdout, err), out = dataset
     assert status == 0, err
     assert f"summary and figures: {out / '_report' / 'report.md'}" in stdout
+    lines = err.splitlines()
+    assert lines.index("writing the summary report...") < len(lines) - 1, err
+    assert lines[-1].startswith("wrote the summary report in "), err
     names = {p.name for p in (out / "_report").iterdir()}
     assert names == {
         "report.md",
@@ -215,7 +218,8 @@ def test_small_dataset_says_the_surrogate_is_skipped(dataset, tmp_path, monkeypa
 
 def test_a_report_that_fails_leaves_no_dataset(tmp_path, monkeypatch, cluster):
     """The report is written inside the dataset before it is moved into place: a full disk while
-    writing it leaves no output folder (and no temporary one), one line, exit 1."""
+    writing it leaves no output folder (and no temporary one), one error line after the stage
+    lines, exit 1."""
     import errno
 
     from humanbody.reports import population_report
@@ -228,7 +232,8 @@ def test_a_report_that_fails_leaves_no_dataset(tmp_path, monkeypatch, cluster):
     address = cluster.scheduler_address
     status, _, err = run_main(["population", "--n", 50, "--scheduler", address, "-o", out])
     assert status == 1 and "No space left on device" in err and "Traceback" not in err
-    assert len(err.strip().splitlines()) == 1
+    *stages, error = err.strip().splitlines()
+    assert stages[-1] == "writing the summary report..." and "No space left" in error, err
     assert not out.exists() and list(tmp_path.iterdir()) == []
 
 

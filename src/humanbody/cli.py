@@ -550,6 +550,7 @@ def cmd_spine_forces(args: argparse.Namespace) -> int:
 
 def cmd_population(args: argparse.Namespace) -> int:
     import shutil
+    import time
 
     from humanbody.files import check_output_dir
     from humanbody.population import load_population, population_plan, read_population_table
@@ -581,6 +582,16 @@ def cmd_population(args: argparse.Namespace) -> int:
     population = population_plan(args.n, sex=args.sex, seed=args.seed, table=table)
     from humanbody.reports.population_report import write_population_report
 
+    def stage(line: str) -> None:  # one line a stage on stderr, terminal or not
+        print(line, file=sys.stderr, flush=True)
+
+    def report(folder: Path) -> list[Path]:
+        stage("writing the summary report...")
+        start = time.perf_counter()
+        files = write_population_report(folder)
+        stage(f"wrote the summary report in {time.perf_counter() - start:.1f} s")
+        return files
+
     run = run_population(
         population,
         args.output,
@@ -589,7 +600,9 @@ def cmd_population(args: argparse.Namespace) -> int:
         chunk=args.chunk,
         overwrite=args.overwrite,
         # inside the dataset before it is moved into place
-        finish=None if args.no_report else write_population_report,
+        finish=None if args.no_report else report,
+        stage=stage,
+        progress=_tty(),
     )
     print(
         f"{run.written} of {run.n} subjects analysed on {run.workers} Dask worker(s) in "

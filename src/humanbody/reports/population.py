@@ -205,6 +205,8 @@ def run_population(
     task: Callable[..., dict] = analyse_chunk,
     overwrite: bool = False,
     finish: Callable[[Path], Sequence[Path]] | None = None,
+    stage: Callable[[str], None] | None = None,
+    progress: bool = False,
 ) -> PopulationRun:
     """Analyse ``population`` in chunks on Dask; write ``out`` (a folder: a Parquet dataset).
 
@@ -223,22 +225,40 @@ def run_population(
     runs on the finished dataset before it is moved into place (the summary report), so that
     ``out`` appears complete or not at all; it returns the paths it wrote.
 
+    ``stage(line)``, when given, is told each stage as it starts or ends, one line without a
+    newline (starting the local cluster, connected, analysing, analysed); ``progress`` shows a
+    tqdm bar of the subjects analysed on stderr. Both are off by default: the function prints
+    nothing.
+
     Raises:
         SchedulerUnreachable: ``scheduler`` does not answer.
         OutputError: ``out`` cannot be written.
     """
     from dask.distributed import as_completed
+    from tqdm import tqdm
 
     from humanbody.files import check_output_dir
 
+    def say(line: str) -> None:
+        if stage is not None:
+            stage(line)
+
     check_output_dir(out, overwrite=overwrite)
+    begin = time.perf_counter()
+    if scheduler == "local":
+        say(f"starting a local Dask cluster ({workers} worker{'s' * (workers != 1)})...")
     client, cluster = connect(scheduler, workers)
+    bar = None
     try:
         n_workers = len(client.scheduler_info()["workers"])
+        took = f" in {time.perf_counter() - begin:.1f} s" if scheduler == "local" else ""
+        workers_ = f"{n_workers} worker{'s' * (n_workers != 1)}"
+        say(f"connected to scheduler {client.scheduler.address} ({workers_}){took}")
         start = time.perf_counter()
         n = len(population)
         planned = isinstance(population, PopulationPlan)
         bounds = [(a, min(a + chunk, n)) for a in range(0, n, chunk)]
+        say(f"analysing {n} subjects in {len(bounds)} chunk{'s' * (len(bounds) != 1)}...")
 
         def subject(i: int) -> int:
             return i if planned else int(population.ids[i])  # type: ignore[union-attr]
@@ -268,9 +288,11 @@ def run_population(
         parts: list[Path] = []
         written = checked = 0
         worst = 0.0
+        bar = tqdm(total=n, desc="analysing", unit="subject", disable=not progress, leave=False)
         with output_dir(out, overwrite=overwrite, command="population") as tmp:
             for f in as_completed(futures):
                 k, a, b = futures[f]
+                bar.update(b - a)
                 if f.status != "finished":
                     err = f.exception()
                     reason = f"{type(err).__name__}: {str(err).splitlines()[0] if str(err) else ''}"
@@ -293,7 +315,9 @@ def run_population(
                 checked += len(columns.get("cross_checked", ()))
                 worst = max(worst, float(np.max(columns.get("cross_check_max", [0.0]))))
                 del columns
+            bar.close()
             seconds = time.perf_counter() - start
+            say(f"analysed {written} of {n} subjects in {seconds:.1f} s")
             summary = summarise_dataset(sorted(parts)) if written else {}
             summary.update(
                 {
@@ -323,6 +347,8 @@ def run_population(
             if finish is not None and written:
                 files += [Path(out) / Path(f).relative_to(tmp) for f in finish(tmp)]
     finally:
+        if bar is not None:
+            bar.close()
         client.close()
         if cluster is not None:
             cluster.close()
