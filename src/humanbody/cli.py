@@ -580,7 +580,6 @@ def cmd_population(args: argparse.Namespace) -> int:
     )
     # drawn chunk by chunk on the workers: the driver never holds the population
     population = population_plan(args.n, sex=args.sex, seed=args.seed, table=table)
-    from humanbody.reports.population_report import write_population_report
 
     def stage(line: str) -> None:  # one line a stage on stderr, terminal or not
         print(line, file=sys.stderr, flush=True)
@@ -588,6 +587,9 @@ def cmd_population(args: argparse.Namespace) -> int:
     def report(folder: Path) -> list[Path]:
         stage("writing the summary report...")
         start = time.perf_counter()
+        # imported here (matplotlib, scikit-learn: about 1.5 s) once the stages have been shown
+        from humanbody.reports.population_report import write_population_report
+
         files = write_population_report(folder)
         stage(f"wrote the summary report in {time.perf_counter() - start:.1f} s")
         return files
