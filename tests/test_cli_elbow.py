@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import re
 
 import numpy as np
 import pytest
@@ -33,6 +34,7 @@ def test_files_and_columns(outdir):
     assert names == {
         "moment_arms.csv",
         "moment_arms_published.csv",
+        "paths.csv",
         "forces.csv",
         "moment_arms.png",
         "forces_activations.png",
@@ -90,12 +92,71 @@ def test_default_stays_the_biceps_brevis(tmp_path):
     assert (tmp_path / "biceps.csv").exists() and not (tmp_path / "forces.csv").exists()
 
 
-def test_motion_beyond_capacity(tmp_path):
+GEOMETRY = {
+    "moment_arms.csv",
+    "moment_arms_published.csv",
+    "paths.csv",
+    "moment_arms.png",
+    "moments_capacity.png",
+}
+
+
+def test_paths_against_finite_differences(outdir):
+    """``paths.csv``: each muscle's moment arm is -dl/dtheta and its velocity dl/dt, both from
+    central differences of the lengths along the motion (np.gradient), not the Jacobians."""
+    header, rows = _read(outdir / "paths.csv")
+    col = {h: rows[:, i] for i, h in enumerate(header)}
+    t, theta = col["t"], np.radians(col["elbow_flexion_deg"])
+    inner = slice(5, -5)  # away from the motion's ends, where dtheta/dt -> 0
+    for n in NAMES:
+        length, v, arm = (
+            col[f"{n}_{q}"][inner] for q in ("length_m", "velocity_m_s", "moment_arm_m")
+        )
+        # Straight paths: smooth, O(h^2) differences. Over the TRI cylinder (BRA, triceps) the
+        # length's second derivative jumps where the wrap engages: O(h) there (1.3e-5 m/s,
+        # 6.9e-6 m measured at 1 ms steps).
+        wraps = n == "BRA" or n.startswith("TRI")
+        dl_dt = np.gradient(col[f"{n}_length_m"], t)[inner]
+        np.testing.assert_allclose(v, dl_dt, atol=3e-5 if wraps else 1e-6)
+        dl_dq = np.gradient(col[f"{n}_length_m"], theta)[inner]
+        np.testing.assert_allclose(arm, -dl_dq, atol=1.5e-5 if wraps else 1e-7)
+        # The chain rule, exactly: dl/dt = -r dtheta/dt.
+        np.testing.assert_allclose(v, -arm * np.gradient(theta, t)[inner], atol=1e-6)
+        assert length.min() > 0.1
+    # The moment arms along the motion are moment_arms.csv's at the same angle.
+    _, table = _read(outdir / "moment_arms.csv")
+    at = np.searchsorted(col["elbow_flexion_deg"], 60.0)
+    np.testing.assert_allclose(
+        col["BRA_moment_arm_m"][at],
+        np.interp(col["elbow_flexion_deg"][at], table[:, 0], table[:, 3]),
+        atol=2e-6,
+    )
+
+
+def test_motion_beyond_capacity_writes_the_geometry(tmp_path):
+    """The default (0 -> 160 deg in 1 s, 150 N in the hand) is beyond the seven muscles: exit
+    0, the files that do not depend on the force sharing, and one line on stderr naming
+    --reserve with the worst frame. At t = 1 s the motion is at rest, so the elbow needs the
+    static moment (25 N d_forearm + 150 N d_hand) sin 160 deg."""
+    from humanbody.builders.elbow import build_elbow
+    from humanbody.constants import DEFAULT_SUBJECT
+
     out = tmp_path / "o"
-    result = run_main(["muscle", "--muscles", "elbow", "-o", out])
-    assert_bad_input(result, "exceeds what the muscles give at full activation")
-    assert "frame(s)" in result[2] and "by up to" in result[2]
-    assert not out.exists()
+    status, stdout, err = run_main(["muscle", "--muscles", "elbow", "-o", out])
+    assert status == 0, err
+    assert {p.name for p in out.iterdir() if not p.name.startswith(".")} == GEOMETRY
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert "--reserve" in err and "forces.csv" in err
+    assert "at 822 of 1001 frames; worst at 160.0 deg (t=1 s)" in err, err
+    found = re.search(r"needs (\S+) N m, .* give at most (\S+) N m \((\S+) N m short\)", err)
+    assert found, err
+    need, can, short = (float(x) for x in found.groups())
+    frames = {j.child: j.xyz[0] for j in build_elbow(DEFAULT_SUBJECT).joints if j.type == "fixed"}
+    static = (25.0 * frames["forearm_com"] + 150.0 * frames["hand_com"]) * np.sin(np.radians(160))
+    assert need == pytest.approx(static, abs=0.006)  # 2 decimals printed
+    assert short == pytest.approx(need - can, abs=0.1)
+    assert short == pytest.approx(23.7, abs=0.05)  # docs/muscle.md
+    assert "no force sharing" in stdout
 
 
 @pytest.mark.parametrize(
@@ -126,7 +187,8 @@ def test_reserve_option_needs_elbow(tmp_path):
 
 
 def test_reserve_carries_what_the_muscles_cannot(tmp_path):
-    """The motion refused above, solved with a reserve: muscles + reserve = ID in forces.csv."""
+    """The default motion, beyond the muscles, solved with a reserve: muscles + reserve = ID
+    in forces.csv."""
     out = tmp_path / "o"
     status, stdout, err = run_main(["muscle", "--muscles", "elbow", "--reserve", "1", "-o", out])
     assert status == 0, err

@@ -188,8 +188,10 @@ from humanbody.exceptions import MuscleCapacityExceeded  # noqa: E402
 from humanbody.muscle.elbow import (  # noqa: E402
     analyse_elbow,
     compliant_fibre,
+    elbow_geometry,
     elbow_muscles,
     rigid_fibre,
+    share_elbow_torque,
     static_optimisation,
 )
 
@@ -249,6 +251,28 @@ def test_co_contraction_makes_agonists_work_harder(light):
 def test_capacity_exceeded_names_frames():
     with pytest.raises(MuscleCapacityExceeded, match=r"at \d+ frame\(s\): \d+ \(t=.*by up to"):
         analyse_elbow(DEFAULT_SUBJECT, hand_load=150.0, end_deg=130.0)
+
+
+def test_capacity_exceeded_names_the_worst_frame():
+    """c = (2, 1) gives at most 3: tau = (1, 5, 4) is short by (0, 2, 1), worst at frame 1."""
+    c = np.array([[2.0, 1.0]] * 3)
+    with pytest.raises(MuscleCapacityExceeded) as e:
+        static_optimisation(c, np.array([1.0, 5.0, 4.0]))
+    assert (e.value.frames, e.value.worst, e.value.excess) == ([1, 2], 1, 2.0)
+
+
+def test_geometry_then_sharing_beyond_capacity():
+    """50 N along 0 -> 160 deg in 1 s: the frames refused are those where the ID torque
+    exceeds the geometry's flexing capacity, the worst one past 140 deg (the flexors short,
+    TRIlong stretched)."""
+    geo = elbow_geometry(DEFAULT_SUBJECT, hand_load=50.0, end_deg=160.0)
+    with pytest.raises(MuscleCapacityExceeded) as e:
+        share_elbow_torque(geo)
+    short = geo.torque_id - geo.capacity_flexion
+    over = np.flatnonzero(short > 1e-9)
+    assert e.value.frames == over.tolist() and e.value.worst == int(np.argmax(short))
+    assert e.value.excess == pytest.approx(short.max(), abs=1e-9)
+    assert geo.angle_deg[e.value.worst] > 140
 
 
 def test_hand_computed_qp():

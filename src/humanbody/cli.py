@@ -633,11 +633,17 @@ def cmd_surrogate(args: argparse.Namespace) -> int:
 
 def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
     from humanbody.builders.elbow import build_elbow
+    from humanbody.exceptions import MuscleCapacityExceeded
     from humanbody.model import load_model
     from humanbody.motion import motion_from_trajectory
     from humanbody.muscle.biceps import ELBOW, elbow_motion
-    from humanbody.muscle.elbow import analyse_elbow, compare_with_published
-    from humanbody.reports.elbow import write_elbow
+    from humanbody.muscle.elbow import (
+        check_sharing,
+        compare_with_published,
+        elbow_geometry,
+        share_elbow_torque,
+    )
+    from humanbody.reports.elbow import write_elbow, write_elbow_geometry
     from humanbody.subject import Subject
 
     for flag, default in (("fmax", None), ("model", "thesis"), ("activation", 1.0)):
@@ -668,16 +674,27 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
         motion = elbow_motion(
             chain, args.start_deg, args.end_deg, duration=args.duration, rate=args.rate
         )
-    res = analyse_elbow(
+    check_sharing(args.tendon, co, args.reserve)
+    geo = elbow_geometry(
         subject,
-        tendon=args.tendon,
         hand_load=args.hand_load,
         forearm_weight=args.forearm_weight,
         motion=motion,
-        co_contraction=co,
         chain=chain,
-        reserve=args.reserve,
     )
+    try:
+        res = share_elbow_torque(geo, tendon=args.tendon, co_contraction=co, reserve=args.reserve)
+    except MuscleCapacityExceeded as e:
+        # Not bad input: the motion is beyond the muscles. Write what does not depend on the
+        # force sharing, say so in one line, and exit 0 (docs/muscle.md).
+        write_elbow_geometry(geo, args.output, compare_with_published(chain))
+        print(_capacity_note(geo, e), file=sys.stderr)
+        print(
+            f"elbow muscles: moment arms and paths of {len(geo.names)} muscles, peak ID torque "
+            f"{np.abs(geo.torque_id).max():.2f} N m, no force sharing (beyond the muscles); "
+            f"wrote {_shown(args, str(args.output))}"
+        )
+        return 0
     write_elbow(res, args.output, compare_with_published(chain))
     peak = res.forces.max(axis=0)
     print(
@@ -690,6 +707,21 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
         + f"; wrote {_shown(args, str(args.output))}"
     )
     return 0
+
+
+def _capacity_note(geo, e) -> str:
+    """The one line that says the muscles cannot carry the motion, where, and what to do."""
+    k = e.worst if e.worst is not None else int(np.argmax(np.abs(geo.torque_id)))
+    need = float(geo.torque_id[k])
+    can = need - e.excess if need >= 0 else need + e.excess
+    return (
+        f"humanbody muscle: note: the muscles cannot carry this motion at {len(e.frames)} of "
+        f"{len(geo.torque_id)} frames; worst at {geo.angle_deg[k]:.1f} deg "
+        f"(t={geo.motion.t[k]:.3g} s): the elbow needs {need:.2f} N m, the muscles at full "
+        f"activation give at most {can:.2f} N m ({e.excess:.3g} N m short); "
+        "forces.csv and forces_activations.png not written: add a reserve actuator "
+        "(--reserve 1, as OpenSim's Static Optimization does) or lower --hand-load or --end-deg"
+    )
 
 
 def _reserve_summary(res) -> str:

@@ -182,8 +182,17 @@ class WrapGeometryError(HumanbodyError, ValueError):
 class MuscleCapacityExceeded(HumanbodyError, ValueError):
     """A motion needs more joint torque than the muscles can give at full activation."""
 
-    def __init__(self, joint: str, frames: list[int], times: list[float], excess: float) -> None:
-        self.joint, self.frames, self.excess = joint, frames, excess
+    def __init__(
+        self,
+        joint: str,
+        frames: list[int],
+        times: list[float],
+        excess: float,
+        *,
+        worst: int | None = None,
+    ) -> None:
+        # worst: the frame of the largest shortfall ``excess`` (None: not given).
+        self.joint, self.frames, self.excess, self.worst = joint, frames, excess, worst
         shown = ", ".join(f"{k} (t={t:.3g} s)" for k, t in zip(frames[:5], times[:5], strict=False))
         more = f" and {len(frames) - 5} more" if len(frames) > 5 else ""
         super().__init__(

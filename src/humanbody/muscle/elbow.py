@@ -275,8 +275,9 @@ def static_optimisation(
     bad = np.flatnonzero(short > 1e-12 * np.maximum(1.0, np.abs(target)))
     if bad.size:
         times = list(t[bad]) if t is not None else [float(i) for i in bad]
+        worst = int(bad[np.argmax(short[bad])])
         raise MuscleCapacityExceeded(
-            "elbow_flexion_r", bad.tolist(), times, float(short[bad].max())
+            "elbow_flexion_r", bad.tolist(), times, float(short[worst]), worst=worst
         )
     a[:, free] = _kkt(cf, target, np.ones(cf.shape[1], dtype=bool))
     return a
@@ -337,6 +338,89 @@ class ElbowResult:
         return np.abs(self.torque_reserve) > share * np.maximum(np.abs(self.torque_id), 1.0)
 
 
+@dataclass(frozen=True)
+class ElbowGeometry:
+    """What does not depend on how the muscles share the torque, along a motion.
+
+    Attributes:
+        chain: The elbow chain.
+        muscles: The muscles.
+        motion: The motion.
+        angle_deg: (N,) elbow flexion [deg].
+        paths: Per muscle, its path kinematics (length, velocity, moment arms).
+        moment_arms: (N, 7) elbow moment arms [m] (flexors positive).
+        torque_id: (N,) elbow torque of inverse dynamics [N m] (with the loads).
+        capacity_flexion: (N,) largest flexing torque of the muscles at full activation, with
+            rigid tendons at their slack length [N m].
+        capacity_extension: (N,) largest extending torque (negative), likewise [N m].
+        hand_load: Load in the hand [N].
+    """
+
+    chain: Chain
+    muscles: tuple[ElbowMuscle, ...]
+    motion: Motion
+    angle_deg: Array
+    paths: tuple[MusclePath, ...]
+    moment_arms: Array
+    torque_id: Array
+    capacity_flexion: Array
+    capacity_extension: Array
+    hand_load: float
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(m.name for m in self.muscles)
+
+
+def elbow_geometry(
+    subject: Subject,
+    *,
+    hand_load: float = HAND_LOAD_N,
+    forearm_weight: float = FOREARM_WEIGHT_N,
+    motion: Motion | None = None,
+    chain: Chain | None = None,
+    duration: float = 1.0,
+    end_deg: float = 130.0,
+) -> ElbowGeometry:
+    """Muscle paths, moment arms and the inverse-dynamics elbow torque along a motion (the
+    arguments as ``analyse_elbow``'s): everything of the analysis but the force sharing.
+
+    Raises:
+        InvalidMeasurement: The motion has no elbow column.
+    """
+    chain = chain if chain is not None else build_elbow(subject)
+    if motion is None:
+        motion = elbow_motion(chain, 0.0, end_deg, duration=duration, rate=1000.0)
+    elif ELBOW not in motion.joints:
+        raise InvalidMeasurement(
+            "motion", ", ".join(motion.joints) or "no joints", accepted=f"a column {ELBOW}"
+        )
+    robot = load_model(chain)
+    q = robot.configuration(motion.q, motion.joints)
+    v, acc = robot.tangent(motion.v, motion.joints), robot.tangent(motion.a, motion.joints)
+    elbow = robot.joint_names.index(ELBOW)
+    loaded = load_model(with_loads(chain, forearm_weight, hand_load))
+    tau = rnea(loaded, q, v, acc, gravity=HANGING_GRAVITY)[:, elbow]
+    muscles = elbow_muscles(chain)
+    paths = tuple(_path(robot, m, q, v) for m in muscles)
+    r = np.column_stack([p.moment_arms[:, elbow] for p in paths])
+    states = [rigid_fibre(m, p.length, p.velocity) for m, p in zip(muscles, paths, strict=True)]
+    act = np.column_stack([s.active for s in states])
+    pas = np.column_stack([s.passive for s in states])
+    return ElbowGeometry(
+        chain,
+        muscles,
+        motion,
+        np.degrees(q[:, elbow]),
+        paths,
+        r,
+        tau,
+        (np.maximum(r * act, 0) + r * pas).sum(axis=1),
+        (np.minimum(r * act, 0) + r * pas).sum(axis=1),
+        hand_load,
+    )
+
+
 def analyse_elbow(
     subject: Subject,
     *,
@@ -358,13 +442,30 @@ def analyse_elbow(
     ``co_contraction`` maps muscle names to given activations. ``reserve`` adds a reserve
     actuator of that optimal torque [N m] at the elbow (OpenSim's convention, see
     ``static_optimisation``): the muscles then share the torque with it instead of refusing a
-    motion beyond their capacity.
+    motion beyond their capacity. ``elbow_geometry`` then ``share_elbow_torque``.
 
     Raises:
         InvalidMeasurement: An unknown tendon or muscle name, an activation outside [0, 1], a
             reserve that is not a positive finite torque.
         MuscleCapacityExceeded: The motion needs more torque than the muscles can give.
     """
+    fixed = check_sharing(tendon, co_contraction, reserve)
+    geometry = elbow_geometry(
+        subject,
+        hand_load=hand_load,
+        forearm_weight=forearm_weight,
+        motion=motion,
+        chain=chain,
+        duration=duration,
+        end_deg=end_deg,
+    )
+    return _share(geometry, tendon, fixed, reserve)
+
+
+def check_sharing(
+    tendon: str, co_contraction: dict[str, float] | None, reserve: float | None
+) -> Array:
+    """The fixed activations (NaN = free), after checking the force-sharing options."""
     if tendon not in TENDONS:
         raise InvalidMeasurement("tendon", tendon, accepted=" or ".join(TENDONS))
     if reserve is not None and not (np.isfinite(reserve) and 0 < reserve <= MAX_RESERVE_NM):
@@ -374,22 +475,22 @@ def analyse_elbow(
         if name not in ELBOW_MUSCLES:
             raise InvalidMeasurement("muscle", name, accepted=", ".join(ELBOW_MUSCLES))
         fixed[ELBOW_MUSCLES.index(name)] = float(check_activation(value))
-    chain = chain if chain is not None else build_elbow(subject)
-    if motion is None:
-        motion = elbow_motion(chain, 0.0, end_deg, duration=duration, rate=1000.0)
-    elif ELBOW not in motion.joints:
-        raise InvalidMeasurement(
-            "motion", ", ".join(motion.joints) or "no joints", accepted=f"a column {ELBOW}"
-        )
-    robot = load_model(chain)
-    q = robot.configuration(motion.q, motion.joints)
-    v, acc = robot.tangent(motion.v, motion.joints), robot.tangent(motion.a, motion.joints)
-    elbow = robot.joint_names.index(ELBOW)
-    loaded = load_model(with_loads(chain, forearm_weight, hand_load))
-    tau = rnea(loaded, q, v, acc, gravity=HANGING_GRAVITY)[:, elbow]
-    muscles = elbow_muscles(chain)
-    paths = tuple(_path(robot, m, q, v) for m in muscles)
-    r = np.column_stack([p.moment_arms[:, elbow] for p in paths])
+    return fixed
+
+
+def share_elbow_torque(
+    geometry: ElbowGeometry,
+    *,
+    tendon: str = "rigid",
+    co_contraction: dict[str, float] | None = None,
+    reserve: float | None = None,
+) -> ElbowResult:
+    """Static optimisation on an ``elbow_geometry`` (options and errors as ``analyse_elbow``)."""
+    return _share(geometry, tendon, check_sharing(tendon, co_contraction, reserve), reserve)
+
+
+def _share(geo: ElbowGeometry, tendon: str, fixed: Array, reserve: float | None) -> ElbowResult:
+    muscles, paths, r, tau, t = geo.muscles, geo.paths, geo.moment_arms, geo.torque_id, geo.motion.t
     states = [rigid_fibre(m, p.length, p.velocity) for m, p in zip(muscles, paths, strict=True)]
     residual = 0.0
     a = np.zeros_like(r)
@@ -398,7 +499,7 @@ def analyse_elbow(
         act = np.column_stack([s.active for s in states])
         pas = np.column_stack([s.passive for s in states])
         a_new = static_optimisation(
-            r * act, tau - (r * pas).sum(axis=1), fixed=fixed, t=motion.t, reserve=reserve
+            r * act, tau - (r * pas).sum(axis=1), fixed=fixed, t=t, reserve=reserve
         )
         if reserve is not None:
             a_new, a_reserve = a_new[:, :-1], a_new[:, -1]
@@ -419,10 +520,10 @@ def analyse_elbow(
     pas = np.column_stack([s.passive for s in states])
     forces = a * act + pas
     return ElbowResult(
-        chain,
+        geo.chain,
         muscles,
-        motion,
-        np.degrees(q[:, elbow]),
+        geo.motion,
+        geo.angle_deg,
         paths,
         r,
         a,
@@ -432,7 +533,7 @@ def analyse_elbow(
         (np.maximum(r * act, 0) + r * pas).sum(axis=1),
         (np.minimum(r * act, 0) + r * pas).sum(axis=1),
         tendon,
-        hand_load,
+        geo.hand_load,
         residual,
         reserve,
         a_reserve * (reserve or 0.0),

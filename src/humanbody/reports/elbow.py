@@ -8,7 +8,12 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from humanbody.files import save_figure, write_rows
-from humanbody.muscle.elbow import ElbowResult, MomentArmComparison, moment_arm_table
+from humanbody.muscle.elbow import (
+    ElbowGeometry,
+    ElbowResult,
+    MomentArmComparison,
+    moment_arm_table,
+)
 
 #: Angles of ``moment_arms.csv`` [deg]: the elbow's range in steps of 1 deg.
 TABLE_ANGLES = np.arange(0.0, 161.0, 1.0)
@@ -25,6 +30,18 @@ def elbow_figures(
     res: ElbowResult, table: tuple[np.ndarray, np.ndarray], comparison: MomentArmComparison | None
 ) -> dict[str, Figure]:
     """Moment arms (beside the published ones when given), forces and activations, moments."""
+    figs = {"moment_arms.png": moment_arm_figure(res.names, table, comparison)}
+    figs["forces_activations.png"] = _forces_figure(res)
+    figs["moments_capacity.png"] = moments_figure(res)
+    return figs
+
+
+def moment_arm_figure(
+    names: tuple[str, ...],
+    table: tuple[np.ndarray, np.ndarray],
+    comparison: MomentArmComparison | None,
+) -> Figure:
+    """The seven moment arms against the angle, beside the published ones when given."""
     angles, arms = table
     fig = Figure(figsize=(8, 7.5 if comparison else 5), layout="constrained")
     if comparison is not None and DIFFERENCE_REFERENCE in comparison.references:
@@ -32,7 +49,7 @@ def elbow_figures(
     else:
         ax, low = fig.add_subplot(), None
     colours = {}
-    for i, name in enumerate(res.names):
+    for i, name in enumerate(names):
         (line,) = ax.plot(angles, arms[:, i] * 1000, label=name)
         colours[name] = line.get_color()
     refs = comparison.references if comparison is not None else {}
@@ -82,7 +99,10 @@ def elbow_figures(
         low.set_xlabel("elbow flexion [deg]")
     else:
         ax.set_xlabel("elbow flexion [deg]")
-    figs = {"moment_arms.png": fig}
+    return fig
+
+
+def _forces_figure(res: ElbowResult) -> Figure:
     t = res.motion.t
     fig = Figure(figsize=(8, 6), layout="constrained")
     top, bottom = fig.subplots(2, 1, sharex=True)
@@ -99,12 +119,18 @@ def elbow_figures(
     top.legend(fontsize=8, ncol=2)
     for a in (top, bottom):
         a.grid(True, alpha=0.3)
-    figs["forces_activations.png"] = fig
+    return fig
+
+
+def moments_figure(res: ElbowResult | ElbowGeometry) -> Figure:
+    """The ID elbow moment against the muscles' capacity (and, for a result, their moment and
+    the reserve's)."""
     fig = Figure(figsize=(8, 4.5), layout="constrained")
     ax = fig.add_subplot()
     ax.plot(res.angle_deg, res.torque_id, label="inverse dynamics (dynamic)")
-    ax.plot(res.angle_deg, res.torque_muscles, "--", label="sum of muscle moments")
-    if res.reserve is not None and res.torque_reserve is not None:
+    if isinstance(res, ElbowResult):
+        ax.plot(res.angle_deg, res.torque_muscles, "--", label="sum of muscle moments")
+    if isinstance(res, ElbowResult) and res.reserve is not None and res.torque_reserve is not None:
         ax.plot(
             res.angle_deg,
             res.torque_reserve,
@@ -118,14 +144,31 @@ def elbow_figures(
     ax.set_title("Elbow moment against the muscles' capacity")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    figs["moments_capacity.png"] = fig
-    return figs
+    return fig
 
 
 def write_elbow(
     res: ElbowResult, outdir: Path, comparison: MomentArmComparison | None = None
 ) -> list[Path]:
-    """Write ``moment_arms.csv``, ``forces.csv`` and the figures into ``outdir``.
+    """Write ``write_elbow_geometry``'s files, ``forces.csv`` and ``forces_activations.png``
+    into ``outdir``, and ``moments_capacity.png`` with the muscles' (and reserve's) moment."""
+    written = write_elbow_geometry(res, outdir, comparison, capacity_figure=False)
+    written.append(write_forces(res, outdir / "forces.csv"))
+    written.append(save_figure(_forces_figure(res), outdir / "forces_activations.png"))
+    written.append(save_figure(moments_figure(res), outdir / "moments_capacity.png"))
+    return written
+
+
+def write_elbow_geometry(
+    geo: ElbowGeometry | ElbowResult,
+    outdir: Path,
+    comparison: MomentArmComparison | None = None,
+    *,
+    capacity_figure: bool = True,
+) -> list[Path]:
+    """What does not depend on the force sharing: ``moment_arms.csv``, ``paths.csv``,
+    ``moment_arms.png`` and (``capacity_figure``) ``moments_capacity.png``, the ID moment
+    against the muscles' capacity.
 
     ``comparison``: published moment arms beside ours (``muscle.elbow.compare_moment_arms``),
     drawn as markers and written to ``moment_arms_published.csv``: per muscle ours
@@ -133,8 +176,8 @@ def write_elbow(
     ours - reference ``<M>_<ref>_diff_m``.
     """
     outdir.mkdir(parents=True, exist_ok=True)
-    table = moment_arm_table(res.chain, TABLE_ANGLES)
-    names = res.names
+    table = moment_arm_table(geo.chain, TABLE_ANGLES)
+    names = geo.names
     written = [
         write_rows(
             outdir / "moment_arms.csv",
@@ -153,10 +196,25 @@ def write_elbow(
                     columns += [values[:, i], comparison.ours[:, i] - values[:, i]]
         rows = np.column_stack(columns).tolist()
         written.append(write_rows(outdir / "moment_arms_published.csv", header, rows))
-    written.append(write_forces(res, outdir / "forces.csv"))
-    for name, fig in elbow_figures(res, table, comparison).items():
-        written.append(save_figure(fig, outdir / name))
+    written.append(write_paths(geo, outdir / "paths.csv"))
+    written.append(
+        save_figure(moment_arm_figure(names, table, comparison), outdir / "moment_arms.png")
+    )
+    if capacity_figure:
+        written.append(save_figure(moments_figure(geo), outdir / "moments_capacity.png"))
     return written
+
+
+def write_paths(geo: ElbowGeometry | ElbowResult, path: Path) -> Path:
+    """``paths.csv``: t, the elbow angle [deg], then per muscle its muscle-tendon length [m],
+    lengthening velocity [m/s] and elbow moment arm [m] along the motion."""
+    header = ["t", "elbow_flexion_deg"]
+    for n in geo.names:
+        header += [f"{n}_length_m", f"{n}_velocity_m_s", f"{n}_moment_arm_m"]
+    columns = [geo.motion.t, geo.angle_deg]
+    for i, p in enumerate(geo.paths):
+        columns += [p.length, p.velocity, geo.moment_arms[:, i]]
+    return write_rows(path, header, np.column_stack(columns).tolist())
 
 
 def write_forces(res: ElbowResult, path: Path) -> Path:
