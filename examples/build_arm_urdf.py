@@ -7,11 +7,12 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 import humanbody as hb
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--output-dir", type=Path, default=Path("out/examples"))
     parser.add_argument("--no-show", action="store_true", help="accepted for uniformity")
@@ -39,6 +40,14 @@ def main(argv: list[str] | None = None) -> None:
         f"arm mass {model_mass:.4f} kg (chain {chain.total_mass:.4f} kg), "
         f"humerus {chain.length('humerus')} m, hand {chain.length('hand'):.4f} m"
     )
+    return {
+        "urdf": path,
+        "joints": robot.joint_names,
+        "mass": model_mass,
+        "chain_mass": chain.total_mass,
+        "humerus": chain.length("humerus"),
+        "hand": chain.length("hand"),
+    }
 
 
 if __name__ == "__main__":

@@ -7,11 +7,12 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 import humanbody as hb
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--output-dir", type=Path, default=Path("out/examples/fem"))
     parser.add_argument("--no-show", action="store_true", help="accepted for uniformity")
@@ -31,6 +32,7 @@ def main(argv: list[str] | None = None) -> None:
         f"short head peaks at {peak.forces['short']:.1f} N at {peak.angle_deg:g} deg; "
         f"wrote {args.output_dir}"
     )
+    return {"peak_short_N": peak.forces["short"], "peak_angle_deg": peak.angle_deg}
 
 
 if __name__ == "__main__":

@@ -7,13 +7,14 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 import humanbody as hb
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--output-dir", type=Path, default=Path("out/examples"))
     parser.add_argument("--no-show", action="store_true", help="accepted for uniformity")
@@ -43,6 +44,12 @@ def main(argv: list[str] | None = None) -> None:
         f"{result.forces[:, 0].max():.1f} N, F3 from {result.forces[:, 2].min():.1f} to "
         f"{result.forces[:, 2].max():.1f} N"
     )
+    return {
+        "F1_min": float(result.forces[:, 0].min()),
+        "F1_max": float(result.forces[:, 0].max()),
+        "F3_min": float(result.forces[:, 2].min()),
+        "F3_max": float(result.forces[:, 2].max()),
+    }
 
 
 if __name__ == "__main__":

@@ -7,11 +7,12 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 import humanbody as hb
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--output-dir", type=Path, default=Path("out/examples/biceps"))
     parser.add_argument("--no-show", action="store_true", help="accepted for uniformity")
@@ -29,6 +30,10 @@ def main(argv: list[str] | None = None) -> None:
         f"peak contractile force {result.state.contractile.max():.1f} N, peak static elbow "
         f"moment {result.static_moment.max():.1f} N m; wrote {args.output_dir}"
     )
+    return {
+        "peak_contractile_N": float(result.state.contractile.max()),
+        "peak_static_moment_Nm": float(result.static_moment.max()),
+    }
 
 
 if __name__ == "__main__":

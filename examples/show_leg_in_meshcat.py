@@ -8,13 +8,14 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 import humanbody as hb
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--output-dir", type=Path, default=Path("out/examples"))
     parser.add_argument("--no-show", action="store_true", help="accepted for uniformity")
@@ -31,6 +32,7 @@ def main(argv: list[str] | None = None) -> None:
     # Write the page (scene + animation, opens offline in any browser).
     page = hb.export_model_html(robot, args.output_dir / "leg.html", q, t)
     print(f"wrote {page} ({page.stat().st_size // 1024} kB)")
+    return {"page": page, "positions": len(q)}
 
 
 if __name__ == "__main__":

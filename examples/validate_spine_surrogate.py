@@ -7,11 +7,12 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 import humanbody as hb
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> dict[str, Any]:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--output-dir", type=Path, default=Path("out/examples/surrogate"))
     parser.add_argument("--no-show", action="store_true", help="accepted for uniformity")
@@ -29,6 +30,11 @@ def main(argv: list[str] | None = None) -> None:
         f"max test error {report.test_percent_error.max():.3f} %; leave-one-out MLP "
         f"{report.loo_mlp.mean():.3f} %, power law {report.loo_baseline.mean():.3f} %"
     )
+    return {
+        "max_test_percent": float(report.test_percent_error.max()),
+        "loo_mlp_percent": float(report.loo_mlp.mean()),
+        "loo_power_law_percent": float(report.loo_baseline.mean()),
+    }
 
 
 if __name__ == "__main__":
