@@ -93,7 +93,8 @@ def check_build_arm_urdf(res: dict, out: Path, printed: str) -> None:
 
 
 def check_compute_leg_fk(res: dict, out: Path, printed: str) -> None:
-    assert "~1e-16 m" in readme_row("compute_leg_fk")
+    row = readme_row("compute_leg_fk")
+    assert "0 → 90°" in row and "~1e-16 m in position" in row
     assert res["position"] < 1e-12  # [m]
     assert res["rotation"] < 1e-12
     assert f"position {res['position']:.2e} m" in printed
