@@ -70,9 +70,9 @@ def check_build_arm_urdf(res: dict, out: Path, printed: str) -> None:
     expected = sum(fractions.values()) * 62.0  # [kg] = 2.7838
     assert f"{expected:.4f} kg" in readme_row("build_arm_urdf")
     assert f"arm mass {expected:.4f} kg" in printed
-    # The URDF on disk: each segment's link carries its fraction of 62 kg; the three massless
-    # links between the two joints of the shoulder, wrist and fingers carry 1e-5 kg each
-    # (body.VIRTUAL_MASS, so that Pinocchio's inertias are regular).
+    # The URDF on disk: each segment's link carries its fraction of 62 kg; the three links
+    # without a segment (shoulder_link and wrist_link between the two joints of the shoulder
+    # and of the wrist, and fingers) carry 1e-5 kg each (humanbody.body.VIRTUAL_MASS).
     urdf = ET.parse(out / "arm_example.urdf").getroot()
     assert Path(res["urdf"]) == out / "arm_example.urdf"
     masses = {
@@ -122,9 +122,9 @@ def check_compute_leg_fk(res: dict, out: Path, printed: str) -> None:
     np.testing.assert_allclose(effector, closed, rtol=0, atol=1e-12)
 
 
-#: The plane of each thesis case according to the corrected matrices
-#: (docs/thesis-deviations.md, "Planes of the 2- and 4-DoF cases"): the coordinate of
-#: ``thesis_0`` that stays constant.
+#: The plane of each thesis case according to the matrices (docs/thesis-deviations.md, item
+#: "Planes of the 2- and 4-DoF arm cases": the arm's text has its two planes swapped, the
+#: leg's agrees): the coordinate of ``thesis_0`` that stays constant.
 CASE_PLANES = {
     ("arm", 2): "x0z0",
     ("arm", 4): "x0y0",
