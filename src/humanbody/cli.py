@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 import warnings
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import NoReturn
 
@@ -1571,10 +1572,65 @@ def _summarise(caught: list[warnings.WarningMessage]) -> None:
         print(f"{text}{more}", file=sys.stderr)
 
 
+class Interrupted(KeyboardInterrupt):
+    """SIGINT (Ctrl-C), SIGTERM or SIGHUP, raised where the process is, so that every temporary
+    file and folder of the run is removed on the way out."""
+
+    def __init__(self, signum: int) -> None:
+        self.signum = signum
+        super().__init__(signum)
+
+
+_STOPS = ("SIGINT", "SIGTERM", "SIGHUP")
+
+
+def _raise_interrupted(signum: int, _frame: object) -> NoReturn:
+    import signal
+
+    for n in _STOPS:  # a second signal must not interrupt the clean-up
+        signal.signal(getattr(signal, n), signal.SIG_IGN)
+    raise Interrupted(signum)
+
+
+@contextlib.contextmanager
+def _signals_interrupt() -> Iterator[None]:
+    """SIGINT, SIGTERM and SIGHUP raise :class:`Interrupted` for the command's duration (main
+    thread only: signal handlers cannot be set elsewhere), once: the clean-up that follows is
+    not interrupted by a second signal; the previous handlers come back after."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    saved = {n: signal.signal(getattr(signal, n), _raise_interrupted) for n in _STOPS}
+    try:
+        yield
+    finally:
+        for n, handler in saved.items():
+            signal.signal(getattr(signal, n), handler)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return the exit status (2 for bad input)."""
+    """Run the command line; return the exit status (2 for bad input, 128 + N on signal N)."""
     args = _parser().parse_args(argv)
     warnings.formatwarning = _one_line_warning
+    try:
+        with _signals_interrupt():
+            return _main(args)
+    except KeyboardInterrupt as e:  # Ctrl-C, SIGTERM, SIGHUP: the run's temporaries are gone
+        import signal
+
+        signum = getattr(e, "signum", signal.SIGINT)
+        name = signal.Signals(signum).name
+        print(
+            f"humanbody {args.command}: interrupted ({name}); no partial output was left",
+            file=sys.stderr,
+        )
+        return 128 + signum
+
+
+def _main(args: argparse.Namespace) -> int:
     try:
         with warnings.catch_warnings(record=True) as caught:
             from humanbody.warnings import HumanbodyWarning

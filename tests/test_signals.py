@@ -1,0 +1,75 @@
+"""Ctrl-C, SIGTERM and SIGHUP end a run cleanly: one line, status 128 + N, no traceback, no
+temporary file or folder of the run left, and an ``--overwrite``'d previous output intact.
+
+Real signals to real processes (``python -m humanbody``), sent once the run's temporary
+folder exists, that is in the middle of the work.
+"""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from humanbody.spine.cohort import illustrative_cohort_path
+
+
+def _start(args, cwd: Path) -> subprocess.Popen[str]:
+    return subprocess.Popen(
+        [sys.executable, "-m", "humanbody", *map(str, args)],
+        cwd=cwd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+
+def _temporaries(folder: Path, name: str) -> list[Path]:
+    return [p for p in folder.iterdir() if p.name.startswith(f".{name}.")]
+
+
+def _interrupt_mid_run(proc, folder: Path, name: str, signum: int, timeout: float = 60.0):
+    """Wait for the run's temporary folder, then send ``signum``; (status, stderr)."""
+    deadline = time.monotonic() + timeout
+    while not _temporaries(folder, name):
+        if proc.poll() is not None or time.monotonic() > deadline:
+            proc.kill()
+            pytest.fail(f"no temporary folder appeared: {proc.communicate()[1][-2000:]}")
+        time.sleep(0.05)
+    time.sleep(0.3)  # into the work
+    assert proc.poll() is None, "the run ended before the signal"
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=60)
+    return proc.returncode, err
+
+
+def test_spine_forces_cohort_sigterm_leaves_nothing(tmp_path):
+    proc = _start(["spine-forces", "--cohort", illustrative_cohort_path(), "-o", "sf"], tmp_path)
+    status, err = _interrupt_mid_run(proc, tmp_path, "sf", signal.SIGTERM)
+    assert status == 128 + signal.SIGTERM, err
+    assert err.strip().splitlines() == [
+        "humanbody spine-forces: interrupted (SIGTERM); no partial output was left"
+    ]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_overwritten_output_survives_ctrl_c(tmp_path):
+    """A previous output given to --overwrite is intact, byte for byte, after Ctrl-C."""
+    previous = tmp_path / "sf"
+    previous.mkdir()
+    (previous / ".humanbody").write_text("written by humanbody spine-forces\n")
+    (previous / "summary.csv").write_bytes(b"subject,peak\r\nA,1.5\r\n")
+    before = {p.name: p.read_bytes() for p in previous.iterdir()}
+    cohort = illustrative_cohort_path()
+    proc = _start(["spine-forces", "--cohort", cohort, "--overwrite", "-o", "sf"], tmp_path)
+    status, err = _interrupt_mid_run(proc, tmp_path, "sf", signal.SIGINT)
+    assert status == 128 + signal.SIGINT, err
+    assert err.strip().splitlines() == [
+        "humanbody spine-forces: interrupted (SIGINT); no partial output was left"
+    ]
+    assert {p.name: p.read_bytes() for p in previous.iterdir()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["sf"]
