@@ -95,6 +95,8 @@ def connect(scheduler: str, workers: int):
     Raises:
         SchedulerUnreachable: The address does not answer within ``CONNECT_TIMEOUT_S``.
     """
+    import logging
+
     from dask.distributed import Client, LocalCluster
 
     if scheduler == "local":
@@ -104,6 +106,9 @@ def connect(scheduler: str, workers: int):
             processes=True,
             host="127.0.0.1",
             dashboard_address=LOCAL_DASHBOARD,
+            # the workers' own log lines (a heartbeat that fails while the cluster closes on
+            # Ctrl-C, a cancelled task) are Dask's chatter: the run reports retries and deaths
+            silence_logs=logging.CRITICAL,
         )
         try:
             return Client(cluster), cluster
