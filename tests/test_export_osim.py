@@ -13,16 +13,17 @@ import pytest
 from humanbody.anthropometry import arm26_elbow
 from humanbody.builders import BUILDERS
 from humanbody.builders.elbow import ELBOW_MUSCLES, build_elbow
+from humanbody.checks import floating_vs_engines
 from humanbody.constants import DEFAULT_SUBJECT
 from humanbody.dynamics import spring_torques
-from humanbody.export import to_osim
+from humanbody.export import OSIM_FREE_COORDINATES, freejoint_coordinates, to_osim
 from humanbody.ik import marker_set_path, read_marker_set
 from humanbody.model import load_model
 from humanbody.muscle.biceps import muscle_exports
 from humanbody.muscle.elbow import elbow_muscles
 from humanbody.muscle.path import muscle_path, path_kinematics
 from humanbody.urdf import to_string
-from tests.cli import assert_bad_input, run_main
+from tests.cli import run_main
 from tests.subjects import short_female, tall_measured
 
 osim = pytest.importorskip("opensim", reason="OpenSim is not installed (pip install opensim)")
@@ -190,12 +191,58 @@ def test_cli_osim_loads_with_markers(tmp_path):
     assert names == list(load_model(urdf).joint_names)
 
 
-def test_floating_base_is_refused_for_osim(tmp_path):
-    urdf = tmp_path / "arm.urdf"
-    urdf.write_text(to_string(BUILDERS["arm"](DEFAULT_SUBJECT, floating_base=True)))
-    out = tmp_path / "arm.osim"
-    assert_bad_input(run_main(["export", urdf, "--format", "osim", "-o", out]), "floating base")
-    assert not out.exists()
+def test_cli_floating_base_is_a_free_joint_named_for_ik_columns(tmp_path):
+    """``build leg --floating-base`` then ``export --format osim``: a FreeJoint ground -> root
+    whose coordinates are base_rx, base_ry, base_rz, base_tx, base_ty, base_tz, then the joints;
+    an ``ik`` base row (tx, ty, tz, roll, pitch, yaw) through ``freejoint_coordinates`` puts
+    OpenSim's root where Pinocchio's free flyer puts it."""
+    urdf = tmp_path / "leg_fb.urdf"
+    urdf.write_text(to_string(BUILDERS["leg"](DEFAULT_SUBJECT, floating_base=True)))
+    out = tmp_path / "leg_fb.osim"
+    status, _, err = run_main(["export", urdf, "--format", "osim", "-o", out])
+    assert status == 0, err
+    robot = load_model(urdf)
+    model = osim.Model(str(out))
+    state = model.initSystem()
+    joint = model.getJointSet().get("root_joint")
+    assert joint.getConcreteClassName() == "FreeJoint"
+    assert joint.getParentFrame().findBaseFrame().getName() == "ground"
+    assert joint.getChildFrame().findBaseFrame().getName() == "root"
+    coords = model.getCoordinateSet()
+    names = [coords.get(i).getName() for i in range(model.getNumCoordinates())]
+    assert names == [*OSIM_FREE_COORDINATES, *robot.joint_names]
+    assert model.getMarkerSet().getSize() > 0
+    rng = np.random.default_rng(27)
+    data = robot.model.createData()
+    worst = 0.0
+    for _ in range(10):
+        base = np.r_[rng.uniform(-2, 2, 3), rng.uniform(-np.pi, np.pi, 3)]
+        base[4] /= 2  # pitch in (-pi/2, pi/2), as matrixToRpy gives it
+        q = pin.neutral(robot.model)
+        q[:7] = pin.SE3ToXYZQUAT(pin.SE3(pin.rpy.rpyToMatrix(base[3:]), base[:3]))
+        values = freejoint_coordinates(base)
+        assert np.abs(values - freejoint_coordinates(q[:7])).max() < 1e-12
+        for name, value in zip(OSIM_FREE_COORDINATES, values, strict=True):
+            coords.get(name).setValue(state, value, False)
+        model.realizePosition(state)
+        pin.framesForwardKinematics(robot.model, data, q)
+        for b in range(model.getBodySet().getSize()):
+            body = model.getBodySet().get(b)
+            x = body.getTransformInGround(state)
+            pose = data.oMf[robot.model.getFrameId(body.getName())]
+            rot = np.array([[x.R().get(r, c) for c in range(3)] for r in range(3)])
+            worst = max(worst, float(np.abs(_vec3(x.p()) - pose.translation).max()))
+            worst = max(worst, float(np.abs(rot - pose.rotation).max()))
+    assert worst <= TOL
+
+
+@pytest.mark.parametrize("kind", list(BUILDERS))
+def test_floating_base_fk_and_id_equal_in_three_engines(kind):
+    """Every model with ``--floating-base``: Pinocchio, MuJoCo (freejoint) and OpenSim
+    (FreeJoint) agree on every body's pose and on inverse dynamics with gravity (the base's six
+    generalized forces included) at random states (the registry runs leg and body with more)."""
+    assert floating_vs_engines(None, kind, "fk", states=4) <= TOL
+    assert floating_vs_engines(None, kind, "id", states=4) <= TOL
 
 
 @pytest.mark.parametrize("kind", list(BUILDERS))

@@ -1402,6 +1402,189 @@ CONTROLS = (
 )
 
 
+# --- issue 27: a floating base in all three engines (MJCF freejoint, OpenSim FreeJoint) ------
+#: Models of the floating-base check: the leg and the whole body, ``--floating-base``.
+FLOATING_KINDS = ("leg", "body")
+#: Random states of the floating-base check, per model.
+FLOATING_STATES = 12
+
+
+def floating_states(
+    robot: RobotModel, states: int, seed: int
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Random (q, v, a) of a floating-base model: the base anywhere within 1 m of the origin in
+    any orientation (a uniformly drawn unit quaternion), its 6 velocities and accelerations
+    random as the joints' (N(0, 2) and N(0, 5)), the joints inside their limits."""
+    rng = np.random.default_rng(seed)
+    lo, hi = robot.model.lowerPositionLimit.copy(), robot.model.upperPositionLimit.copy()
+    lo[:3], hi[:3] = -1.0, 1.0
+    lo[3:7], hi[3:7] = -1.0, 1.0
+    q = rng.uniform(lo, hi, size=(states, robot.model.nq))
+    q[:, 3:7] = rng.normal(size=(states, 4))
+    q[:, 3:7] /= np.linalg.norm(q[:, 3:7], axis=1, keepdims=True)
+    nv = robot.model.nv
+    return q, rng.normal(0, 2, (states, nv)), rng.normal(0, 5, (states, nv))
+
+
+def _base_rotation(q: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    return pin.Quaternion(q[6], *q[3:6]).toRotationMatrix()
+
+
+def floating_vs_engines(
+    perturb: Perturbation = None,
+    kind: str = "leg",
+    part: str = "id",
+    subjects: Subjects = VERIFY_SUBJECTS[:1],
+    states: int = FLOATING_STATES,
+    seed: int = 27,
+) -> float:
+    """The ``--floating-base`` model's exported MJCF (``freejoint``) in MuJoCo and ``.osim``
+    (``FreeJoint``) in OpenSim against Pinocchio on our (perhaps perturbed) URDF, at random
+    states including the base's 6 DoF: ``id``, max relative difference of MuJoCo's
+    ``mj_inverse`` and OpenSim's ``InverseDynamicsSolver`` (gravity, springs applied: spring
+    actuators subtracted in MuJoCo) against RNEA minus ``spring_torques``, the base's six
+    generalized forces included; ``fk``, max difference of every body's position [m] and
+    rotation matrix entries in both engines from Pinocchio's.
+
+    The states map so (``docs/export.md``): Pinocchio's free flyer (x, y, z, qx, qy, qz, qw; v
+    linear and angular in the root's axes) is MuJoCo's (x, y, z, qw, qx, qy, qz; linear velocity
+    in world axes, angular in the root's) and OpenSim's FreeJoint (``freejoint_coordinates``;
+    speeds angular then linear, both in the world's axes); a base's generalized forces are
+    rotated back into the root's axes."""
+    import tempfile
+    from pathlib import Path
+
+    import mujoco
+
+    from humanbody.builders._common import FLOATING_JOINT
+    from humanbody.export import OSIM_FREE_COORDINATES, freejoint_coordinates, to_mjcf, to_osim
+    from humanbody.extras import import_opensim
+    from humanbody.files import write_text
+
+    osim = import_opensim()
+    worst = 0.0
+    for subject, table in subjects:
+        opts: dict[str, Any] = {"stiffness": EXPORT_STIFFNESS} if kind == "spine" else {}
+        chain = BUILDERS[kind](subject, table=table, floating_base=True, **opts)
+        robot = _robot(chain, perturb)
+        m = mujoco.MjModel.from_xml_string(to_mjcf(chain))
+        m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONSTRAINT
+        d = mujoco.MjData(m)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "model.osim"
+            write_text(path, to_osim(chain))
+            model = osim.Model(str(path))
+        state = model.initSystem()
+        coords = model.getCoordinateSet()
+        names = [*OSIM_FREE_COORDINATES, *robot.joint_names]
+        index = {}
+        for name in names:
+            state.updU().setToZero()
+            coords.get(name).setSpeedValue(state, 1.0)
+            index[name] = int(np.argmax(np.abs(state.getU().to_numpy())))
+        solver = osim.InverseDynamicsSolver(model)
+        free = m.joint(FLOATING_JOINT)
+        fq, fv = free.qposadr[0], free.dofadr[0]
+        joints = {n: robot.model.joints[robot.model.getJointId(n)] for n in robot.joint_names}
+        q, v, a = floating_states(robot, states, seed)
+        ours = _ours_id(robot, q, v, a)
+        data = robot.model.createData()
+        bodies = [model.getBodySet().get(b) for b in range(model.getBodySet().getSize())]
+        for k in range(states):
+            rot = _base_rotation(q[k])
+            lin, ang, alin, aang = v[k, :3], v[k, 3:6], a[k, :3], a[k, 3:6]
+            # MuJoCo: quaternion w first, linear velocity in world axes.
+            d.qpos[fq : fq + 7] = [*q[k, :3], q[k, 6], *q[k, 3:6]]
+            d.qvel[fv : fv + 6] = [*(rot @ lin), *ang]
+            d.qacc[fv : fv + 6] = [*(rot @ (alin + np.cross(ang, lin))), *aang]
+            # OpenSim: body-fixed X-Y-Z angles, then translation; speeds in world axes.
+            u = np.r_[rot @ ang, rot @ lin]
+            udot_free = np.r_[rot @ aang, rot @ (alin + np.cross(ang, lin))]
+            udot = osim.Vector(robot.model.nv, 0.0)
+            for i, (name, value) in enumerate(
+                zip(OSIM_FREE_COORDINATES, freejoint_coordinates(q[k, :7]), strict=True)
+            ):
+                coords.get(name).setValue(state, value, False)
+                coords.get(name).setSpeedValue(state, u[i])
+                udot.set(index[name], udot_free[i])
+            for name, j in joints.items():
+                qa, va = m.joint(name).qposadr[0], m.joint(name).dofadr[0]
+                d.qpos[qa], d.qvel[va], d.qacc[va] = q[k, j.idx_q], v[k, j.idx_v], a[k, j.idx_v]
+                coords.get(name).setValue(state, q[k, j.idx_q], False)
+                coords.get(name).setSpeedValue(state, v[k, j.idx_v])
+                udot.set(index[name], a[k, j.idx_v])
+            model.realizeAcceleration(state)
+            mujoco.mj_inverse(m, d)
+            if part == "id":
+                mujoco.mj_fwdActuation(m, d)
+                tau_mj = d.qfrc_inverse - d.qfrc_actuator
+                tau_os = solver.solve(state, udot).to_numpy()
+                f_os = np.array([tau_os[index[n]] for n in OSIM_FREE_COORDINATES])
+                mj = np.r_[rot.T @ tau_mj[fv : fv + 3], tau_mj[fv + 3 : fv + 6]]
+                os_ = np.r_[rot.T @ f_os[3:], rot.T @ f_os[:3]]
+                mj = np.r_[mj, [tau_mj[m.joint(n).dofadr[0]] for n in joints]]
+                os_ = np.r_[os_, [tau_os[index[n]] for n in joints]]
+                ref = np.r_[ours[k, :6], [ours[k, j.idx_v] for j in joints.values()]]
+                scale = np.abs(ref).max()
+                worst = max(worst, float(np.abs(mj - ref).max() / scale))
+                worst = max(worst, float(np.abs(os_ - ref).max() / scale))
+                continue
+            pin.framesForwardKinematics(robot.model, data, q[k])
+            for body in bodies:
+                pose = data.oMf[robot.model.getFrameId(body.getName())]
+                x = body.getTransformInGround(state)
+                rot_os = np.array([[x.R().get(r, c) for c in range(3)] for r in range(3)])
+                p_os = np.array([x.p().get(i) for i in range(3)])
+                b = m.body(body.getName()).id
+                for p, r in ((p_os, rot_os), (d.xpos[b], d.xmat[b].reshape(3, 3))):
+                    worst = max(worst, float(np.abs(p - pose.translation).max()))
+                    worst = max(worst, float(np.abs(r - pose.rotation).max()))
+    return worst
+
+
+REGISTRY = (
+    *REGISTRY,
+    CrossCheck(
+        "leg, body (floating base): exported MJCF freejoint and .osim FreeJoint, "
+        "mj_inverse and InverseDynamicsSolver vs Pinocchio RNEA (relative)",
+        "export_vs_engines",
+        "MuJoCo's and OpenSim's inverse dynamics with gravity of the --floating-base exports "
+        "at random states, the base's 6 DoF included",
+        EXPORT_TOL,
+        "-",
+        _EXPORT_TOL_SOURCE,
+        lambda p: max(floating_vs_engines(p, kind, "id") for kind in FLOATING_KINDS),
+    ),
+    CrossCheck(
+        "leg, body (floating base): exported MJCF and .osim bodies vs Pinocchio frames "
+        "(position [m], rotation)",
+        "export_vs_engines",
+        "MuJoCo's xpos/xmat and OpenSim's getTransformInGround of every body of the "
+        "--floating-base exports at random base poses",
+        EXPORT_TOL,
+        "m",
+        _EXPORT_TOL_SOURCE,
+        lambda p: max(floating_vs_engines(p, kind, "fk") for kind in FLOATING_KINDS),
+    ),
+)
+
+CONTROLS = (
+    *CONTROLS,
+    NegativeControl(
+        "leg, body (floating base): exported MJCF freejoint and .osim FreeJoint, "
+        "mj_inverse and InverseDynamicsSolver vs Pinocchio RNEA (relative)",
+        scale_mass("root_joint", 1e3),
+        "Pinocchio's floating root 10 g instead of 0.01 g (the exports keep the virtual mass)",
+    ),
+    NegativeControl(
+        "leg, body (floating base): exported MJCF and .osim bodies vs Pinocchio frames "
+        "(position [m], rotation)",
+        tilt_joint("root_joint", 1e-3),
+        "Pinocchio's free joint turned 1 mrad about x (a wrong base orientation mapping)",
+    ),
+)
+
+
 # --- issue 13: the exported biceps' force in OpenSim against ours ----------------------------
 #: OpenSim 4.6's ``DeGrooteFregly2016Muscle`` curve constants (opensim-core,
 #: ``OpenSim/Actuators/DeGrooteFregly2016Muscle.h``): the active force-length b's of

@@ -10,7 +10,8 @@ What is carried over, exactly (the URDF's own number texts are copied, never re-
   (MJCF ``fullinertia``; OpenSim inertia about the centre of mass), and a site (MJCF) at its
   origin, so every named frame of ours has a site of the same name;
 * revolute joints become hinges (MJCF) or ``CustomJoint`` rotations (OpenSim) about the same
-  axis, with the same names and ranges; the floating root ``root_joint`` a ``freejoint`` (MJCF);
+  axis, with the same names and ranges; the floating root ``root_joint`` a ``freejoint`` (MJCF)
+  or a ``FreeJoint`` (OpenSim: coordinates ``OSIM_FREE_COORDINATES``);
 * the limiting springs (``<humanbody><spring>``): our law pulls the attachment point along the
   world's x back to its rest abscissa, F = -K (x - x_rest) (``dynamics.spring_torques``). No
   joint stiffness (linear in the angle) or tendon spring (along a line that turns) is that law;
@@ -585,6 +586,70 @@ def _custom_joint(joints: ET.Element, j: _Joint, parent_path: str) -> None:
             _sub(f, "value", "0")
 
 
+#: Coordinates of the OpenSim ``FreeJoint`` a floating root becomes, in OpenSim's order: the
+#: body-fixed X-Y-Z rotation angles of the root in its parent (R = Rx(rx) Ry(ry) Rz(rz)) [rad],
+#: then the root's origin in the parent's axes [m]. ``base_tx``, ``base_ty``, ``base_tz`` are
+#: ``humanbody ik --floating-base``'s columns of the same name; ``base_roll``, ``base_pitch``,
+#: ``base_yaw`` (R = Rz(yaw) Ry(pitch) Rx(roll)) become rx, ry, rz through
+#: ``freejoint_coordinates``.
+OSIM_FREE_COORDINATES = ("base_rx", "base_ry", "base_rz", "base_tx", "base_ty", "base_tz")
+#: Their ranges (unclamped: shown by OpenSim's GUI only): a full turn, and +-10 m (OpenSim's own
+#: default) of translation.
+OSIM_FREE_RANGES = ("-3.141592653589793 3.141592653589793",) * 3 + ("-10 10",) * 3
+
+
+def freejoint_coordinates(base: npt.ArrayLike) -> Array:
+    """The OpenSim ``FreeJoint`` coordinates (``OSIM_FREE_COORDINATES``' order) of base poses.
+
+    Args:
+        base: (N, 6) or (6,) rows x, y, z [m], roll, pitch, yaw [rad] (``IKResult.base``, the
+            ``base_*`` columns of ``humanbody ik --floating-base``: R = Rz(yaw) Ry(pitch)
+            Rx(roll)), or (N, 7) / (7,) Pinocchio free-flyer configurations x, y, z, qx, qy, qz,
+            qw.
+
+    Returns:
+        (N, 6) or (6,): rx, ry, rz [rad] with Rx(rx) Ry(ry) Rz(rz) the same rotation (ry in
+        [-pi/2, pi/2]; singular at ry = +-pi/2), then x, y, z unchanged.
+    """
+    rows = np.asarray(base, dtype=float)
+    flat = rows.ndim == 1
+    rows = np.atleast_2d(rows)
+    if rows.shape[1] not in (6, 7):
+        raise ValueError(f"base poses have 6 or 7 columns, not {rows.shape[1]}")
+    out = np.empty((rows.shape[0], 6))
+    for k, row in enumerate(rows):
+        if rows.shape[1] == 6:
+            rot = _rotation(row[3:6])
+        else:
+            x, y, z, w = row[3:7] / np.linalg.norm(row[3:7])
+            rot = np.array(
+                [
+                    [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                    [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                    [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+                ]
+            )
+        out[k, :3] = _body_xyz(rot)
+        out[k, 3:] = row[:3]
+    return out[0] if flat else out
+
+
+def _free_joint(joints: ET.Element, j: _Joint, parent_path: str) -> None:
+    """An OpenSim ``FreeJoint`` for the floating root ``j`` (``OSIM_FREE_COORDINATES``)."""
+    joint = _sub(joints, "FreeJoint", name=j.name)
+    _sub(joint, "socket_parent_frame", f"{j.parent}_offset")
+    _sub(joint, "socket_child_frame", f"{j.child}_offset")
+    coords = _sub(joint, "coordinates")
+    for name, span in zip(OSIM_FREE_COORDINATES, OSIM_FREE_RANGES, strict=True):
+        c = _sub(coords, "Coordinate", name=name)
+        _sub(c, "default_value", "0")
+        _sub(c, "range", span)
+        _sub(c, "clamped", "false")
+    frames = _sub(joint, "frames")
+    _offset_frame(frames, f"{j.parent}_offset", parent_path, j.xyz, j.rpy)
+    _offset_frame(frames, f"{j.child}_offset", f"/bodyset/{j.child}", "0 0 0", "0 0 0")
+
+
 #: OpenSim's wrap cylinders are finite, ours infinite: the exported length [m] is longer than
 #: any limb's path needs (a wrapped segment's tangent points lie between its end points along
 #: the axis).
@@ -670,25 +735,23 @@ def osim_element(
     Links on revolute joints become bodies on ``CustomJoint``s (one rotation about the URDF's
     axis); massless links on fixed joints (the named frames) become ``PhysicalOffsetFrame``s in
     the model's components, path ``/<link>``; a link with mass on a fixed joint a body on a
-    ``WeldJoint``. ``markers`` (``humanbody.ik.Marker``: name, frame, offset) become the
-    model's ``MarkerSet``.
+    ``WeldJoint``; the floating root (``root_joint``) a ``FreeJoint`` with the coordinates
+    ``OSIM_FREE_COORDINATES`` (``freejoint_coordinates``). ``markers`` (``humanbody.ik.Marker``:
+    name, frame, offset) become the model's ``MarkerSet``.
 
     Raises:
-        ExportError: A floating base (not exported to OpenSim), a muscle point that is not a
-            link, ``muscles`` naming a muscle the model lacks.
+        ExportError: A floating joint below the root, a muscle point that is not a link,
+            ``muscles`` naming a muscle the model lacks.
     """
     robot = _robot(source)
     urdf = _Urdf(robot)
     urdf.check_muscles(muscles)
     for j in urdf.joints:
-        if j.type == "floating":
+        if j.type == "floating" and j.parent != urdf.root:
             raise ExportError(
-                robot.source,
-                f"joint {j.name}",
-                "a floating base is not exported to OpenSim; build the model without "
-                "--floating-base (OpenSim's inverse kinematics adds its own free joint)",
+                robot.source, f"joint {j.name}", "a floating joint below the root link"
             )
-        if j.type not in ("revolute", "continuous", "fixed"):
+        if j.type not in ("revolute", "continuous", "fixed", "floating"):
             raise ExportError(robot.source, f"joint {j.name}", f"type {j.type}")
     urdf.warn_plain("OpenSim")
     doc = ET.Element("OpenSimDocument", Version=OSIM_DOCUMENT_VERSION)
@@ -733,6 +796,8 @@ def osim_element(
                 frames = _sub(weld, "frames")
                 _offset_frame(frames, f"{j.parent}_offset", paths[j.parent], j.xyz, j.rpy)
                 _offset_frame(frames, f"{j.child}_offset", paths[j.child], "0 0 0", "0 0 0")
+            elif j.type == "floating":
+                _free_joint(jointset, j, paths[j.parent])
             else:
                 _custom_joint(jointset, j, paths[j.parent])
         for child in urdf.children.get(j.child, []):
