@@ -471,3 +471,115 @@ def test_elbow_muscle_geometry_the_model_lacks_is_refused(tmp_path, old, new, me
     out = tmp_path / "elbow.xml"
     assert_bad_input(run_main(["export", urdf, "--format", "mjcf", "-o", out]), message)
     assert not out.exists()
+
+
+# --- issue 26: massless links -------------------------------------------------------------
+def _plain_mujoco_vs_pinocchio(robot, text, states=20):
+    """Max FK distance of every body site [m] and relative mj_inverse - RNEA difference of a
+    plain URDF's MJCF export."""
+    m = mujoco.MjModel.from_xml_string(text)
+    m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONSTRAINT
+    d = mujoco.MjData(m)
+    rng = np.random.default_rng(26)
+    data = robot.model.createData()
+    fk = id_ = 0.0
+    for _ in range(states):
+        q, v, a = _random_state(robot, rng)
+        _set_state(robot, m, d, q, v, a)
+        ours = pin.rnea(robot.model, data, q, v, a)
+        id_ = max(id_, float(np.abs(_torques(robot, m, d, q) - ours).max() / np.abs(ours).max()))
+        pin.framesForwardKinematics(robot.model, data, q)
+        for f in robot.model.frames:
+            if f.type == pin.FrameType.BODY and f.name != "universe":
+                pose = data.oMf[robot.model.getFrameId(f.name)]
+                fk = max(fk, float(np.abs(d.site_xpos[m.site(f.name).id] - pose.translation).max()))
+    return fk, id_
+
+
+@pytest.mark.parametrize(
+    "path", ["ur_description/urdf/ur5_robot.urdf", "talos_data/robots/talos_reduced.urdf"]
+)
+def test_robot_data_massless_links_load_in_mujoco_and_agree(path):
+    """example-robot-data's ur5 (ee_link, base, tool0 on fixed joints: mass 0, inertia 0) and
+    talos (point masses on fixed joints: inertia 0): the MJCF omits the massless inertials
+    (MuJoCo's own URDF import leaves them massless too) and writes a point mass with
+    ``diaginertia="0 0 0"``; MuJoCo loads it, and FK and mj_inverse equal Pinocchio's."""
+    from humanbody.exceptions import InputFileError
+    from humanbody.robot_data import robots_dir
+    from humanbody.warnings import ExportWarning
+
+    try:
+        urdf = robots_dir() / path
+    except InputFileError:
+        pytest.skip("example-robot-data is not installed")
+    if not urdf.is_file():
+        pytest.skip(f"{path} is not in this example-robot-data")
+    robot = load_model(urdf)
+    with pytest.warns(ExportWarning, match="no <humanbody>"):
+        text = to_mjcf(robot)
+    assert 'mass="0" fullinertia' not in text
+    fk, id_ = _plain_mujoco_vs_pinocchio(robot, text, states=10)
+    assert fk <= TOL and id_ <= TOL, (fk, id_)
+
+
+ZERO_INERTIAL = (
+    '<inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>'
+    "</inertial>"
+)
+
+
+def _link(name, mass):
+    if mass == 0:
+        return f'<link name="{name}">{ZERO_INERTIAL}</link>'
+    return (
+        f'<link name="{name}"><inertial><origin xyz="0.1 0.02 -0.03"/><mass value="{mass}"/>'
+        '<inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.025" iyz="0" izz="0.015"/>'
+        "</inertial></link>"
+    )
+
+
+def _joint(name, kind, parent, child, xyz, axis):
+    limit = '<limit lower="-2" upper="2" effort="10" velocity="5"/>' if kind == "revolute" else ""
+    return (
+        f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
+        f'<origin xyz="{xyz}" rpy="0.1 -0.2 0.3"/><axis xyz="{axis}"/>{limit}</joint>'
+    )
+
+
+def test_zero_mass_links_load_in_mujoco_and_agree(tmp_path):
+    """A hand-written URDF with zero-mass links: a sensor frame on a fixed joint (inertial
+    omitted, massless in MuJoCo), and three moving ones MuJoCo refuses massless (an intermediate
+    link between two hinges, a link with only a massless frame welded to it, a leaf): each
+    the minimum mass and inertia MuJoCo accepts, with a warning naming them. MuJoCo loads the
+    export and equals Pinocchio's RNEA on the URDF."""
+    links = [
+        '<link name="world"/>',
+        _link("upper", 2.0),
+        _link("sensor", 0),
+        _link("cross", 0),
+        _link("lower", 1.5),
+        _link("wrist", 0),
+        _link("tip", 0),
+        _link("leaf", 0),
+    ]
+    joints = [
+        _joint("shoulder", "revolute", "world", "upper", "0 0 1", "0 0 1"),
+        _joint("sensor_fixed", "fixed", "upper", "sensor", "0.05 0 0", "1 0 0"),
+        _joint("elbow_a", "revolute", "upper", "cross", "0.3 0 0", "0 1 0"),
+        _joint("elbow_b", "revolute", "cross", "lower", "0 0 0", "1 0 0"),
+        _joint("wrist_joint", "revolute", "lower", "wrist", "0.25 0 0", "0 0 1"),
+        _joint("tip_fixed", "fixed", "wrist", "tip", "0.05 0 0", "1 0 0"),
+        _joint("leaf_joint", "revolute", "lower", "leaf", "0.1 0.1 0", "0 1 0"),
+    ]
+    urdf = tmp_path / "massless.urdf"
+    urdf.write_text(f'<robot name="massless">{"".join(links + joints)}</robot>')
+    out = tmp_path / "massless.xml"
+    status, _, err = run_main(["export", urdf, "--format", "mjcf", "-o", out])
+    assert status == 0, err
+    assert "the moving links cross, wrist, leaf have no mass" in err
+    text = out.read_text()
+    assert 'mass="0" fullinertia' not in text and text.count("diaginertia") == 3
+    m = mujoco.MjModel.from_xml_path(str(out))
+    assert m.body("sensor").mass[0] == m.body("tip").mass[0] == 0.0
+    fk, id_ = _plain_mujoco_vs_pinocchio(load_model(urdf), text)
+    assert fk <= TOL and id_ <= TOL, (fk, id_)

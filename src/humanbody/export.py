@@ -60,6 +60,14 @@ MUJOCO_MUSCLE_RANGE = (0.75, 1.05)
 MJCF_WRAP_HALF_LENGTH = 2.0
 MJCF_WRAP_RGBA = "0.3 0.6 0.9 0.4"
 MJCF_WRAP_GROUP = "2"
+#: The mass [kg] and principal moments of inertia [kg m^2] the MJCF gives a moving body that has
+#: no mass or no inertia of its own nor on any body welded to it (a zero-mass or point-mass URDF
+#: link on a revolute, continuous or floating joint): MuJoCo refuses a moving body whose mass or
+#: inertia is below its ``mjMINVAL`` (1e-15), as its own URDF import does. 1e-12 loads, and
+#: changes inverse dynamics by about 1e-12 g r [N m] (tested against Pinocchio, which keeps the
+#: link as the URDF has it).
+MJCF_MIN_MASS = 1e-12
+MJCF_MIN_INERTIA = 1e-12
 #: Distance of a muscle's side site from the wrap cylinder's axis [radii]. MuJoCo uses only its
 #: direction about the axis (projected and scaled to the radius); a side site inside the
 #: cylinder would make the tendon pass through it instead.
@@ -193,6 +201,22 @@ class _Urdf:
             rot, pos = r @ rot, r @ pos + _floats(j.xyz)
             link = j.parent
         return rot, pos
+
+    def mass_and_inertia(self, link: str) -> tuple[bool, bool]:
+        """Whether ``link``'s inertial has a mass above 0, and an inertia tensor other than 0."""
+        inertial = self.inertial(link)
+        if inertial is None:
+            return False, False
+        _, _, mass, i = inertial
+        return float(mass) > 0.0, any(float(x) for x in i)
+
+    def welded(self, link: str) -> list[str]:
+        """``link`` and every link fixed to it (through fixed joints only)."""
+        out = [link]
+        for j in self.children.get(link, []):
+            if j.type == "fixed":
+                out += self.welded(j.child)
+        return out
 
     def inertial(self, link: str) -> tuple[str, str, str, tuple[str, ...]] | None:
         """(xyz, rpy, mass, (ixx, iyy, izz, ixy, ixz, iyz)) texts, or None."""
@@ -345,9 +369,22 @@ def mjcf_element(
         body = ET.SubElement(parent, "body", name=joint.child, pos=joint.xyz, euler=joint.rpy)
         bodies[joint.child] = body
         inertial = urdf.inertial(joint.child)
-        if inertial is not None:
+        attrs: dict[str, str] = {}
+        has_mass, has_inertia = urdf.mass_and_inertia(joint.child)
+        if inertial is not None and has_inertia:
             xyz, rpy, mass, i = inertial
-            ET.SubElement(body, "inertial", pos=xyz, mass=mass, fullinertia=_inertia(rpy, i))
+            attrs = {"pos": xyz, "mass": mass, "fullinertia": _inertia(rpy, i)}
+        elif inertial is not None and has_mass:  # a point mass: MuJoCo refuses fullinertia 0
+            attrs = {"pos": inertial[0], "mass": inertial[2], "diaginertia": "0 0 0"}
+        if joint.type != "fixed" and not any(
+            all(urdf.mass_and_inertia(n)) for n in urdf.welded(joint.child)
+        ):
+            bounded.append(joint.child)
+            attrs.setdefault("pos", "0 0 0")
+            attrs["mass"] = attrs.get("mass", _num(MJCF_MIN_MASS))
+            attrs["diaginertia"] = _vec([MJCF_MIN_INERTIA] * 3)
+        if attrs:
+            ET.SubElement(body, "inertial", attrs)
         if joint.type in ("revolute", "continuous"):
             attrs = {"name": joint.name, "type": "hinge", "axis": joint.axis, "pos": "0 0 0"}
             if joint.type == "revolute" and joint.lower is not None and joint.upper is not None:
@@ -364,8 +401,18 @@ def mjcf_element(
         for j in urdf.children.get(joint.child, []):
             add(body, j)
 
+    bounded: list[str] = []
     for j in urdf.children.get(urdf.root, []):
         add(world, j)
+    if bounded:
+        warnings.warn(
+            f"{urdf.robot.source}: the moving links {', '.join(bounded)} have no mass or no "
+            "inertia (nor any link fixed to them), which MuJoCo refuses: the MJCF gives each "
+            f"the inertia {MJCF_MIN_INERTIA:g} kg m^2 and, if massless, the mass "
+            f"{MJCF_MIN_MASS:g} kg",
+            ExportWarning,
+            stacklevel=2,
+        )
     del springs
     actuators = ET.Element("actuator")
     for s in urdf.meta.springs:
