@@ -294,19 +294,24 @@ def test_every_command_refuses_special_outputs(arm_and_angles, tmp_path, argv, k
 
 def test_full_disk_during_view_html_leaves_no_tmp_file(arm_and_angles, monkeypatch):
     """``view --html`` on a full disk: one line, no page and no ``.tmp`` file left."""
-    import pathlib
+    import humanbody.files
 
     urdf, _ = arm_and_angles
     page = urdf.with_name("page.html")
-    real = pathlib.Path.write_text
+    real = humanbody.files._open_temporary
 
-    def full(self, data, *args, **kwargs):
-        if self.name.endswith(".tmp"):
-            real(self, data[: len(data) // 3], *args, **kwargs)  # part of it, then the disk is full
-            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(self))
-        return real(self, data, *args, **kwargs)
+    def full(path, **kwargs):
+        fh, tmp = real(path, **kwargs)
+        write = fh.write
 
-    monkeypatch.setattr(pathlib.Path, "write_text", full)
+        def part_then_full(data):
+            write(data[: len(data) // 3])  # part of it, then the disk is full
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(tmp))
+
+        fh.write = part_then_full
+        return fh, tmp
+
+    monkeypatch.setattr(humanbody.files, "_open_temporary", full)
     status, _, err = run_main(["view", urdf, "--html", page])
     assert status == 1 and len(err.strip().splitlines()) == 1, err
     assert "No space left on device" in err and "Traceback" not in err

@@ -438,7 +438,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
             f"-o {args.output}: unknown format {suffix or '(no suffix)'}; accepted: "
             + ", ".join(FORMATS)
         )
-    inputs = [p for p in (args.urdf, args.markers, args.marker_set) if p is not None]
+    inputs = _inputs(args)
     check_output_file(args.output, flag="-o", inputs=inputs)
     if suffix == ".mot":
         check_output_file(marker_errors_path(args.output), flag="-o", inputs=inputs)
@@ -1033,7 +1033,7 @@ def _parser() -> argparse.ArgumentParser:
         help="hang the model on a free root joint (root_joint) instead of fixing it to the world",
     )
     b.add_argument("--name", default="subject", help="subject label written into the model")
-    b.add_argument("-o", "--output", type=Path, metavar="FILE.urdf", help="default: stdout")
+    b.add_argument("-o", "--output", type=_file_output, metavar="FILE.urdf", help="default: stdout")
     b.set_defaults(func=cmd_build)
 
     x = sub.add_parser(
@@ -1043,7 +1043,7 @@ def _parser() -> argparse.ArgumentParser:
     x.add_argument(
         "--format", required=True, metavar="FORMAT", help="mjcf (MuJoCo) or osim (OpenSim 4)"
     )
-    x.add_argument("-o", "--output", type=Path, metavar="FILE", help="default: stdout")
+    x.add_argument("-o", "--output", type=_file_output, metavar="FILE", help="default: stdout")
     x.set_defaults(func=cmd_export)
 
     f = sub.add_parser("fk", help="frame positions along a joint-angle trajectory")
@@ -1061,7 +1061,7 @@ def _parser() -> argparse.ArgumentParser:
         metavar="FRAME",
         help="express every position in this frame, e.g. thesis_0 (default: the world)",
     )
-    f.add_argument("-o", "--output", type=Path, metavar="OUT.csv", help="default: stdout")
+    f.add_argument("-o", "--output", type=_file_output, metavar="OUT.csv", help="default: stdout")
     f.set_defaults(func=cmd_fk)
 
     v = sub.add_parser("verify", help="run every cross-check and print the table")
@@ -1125,7 +1125,7 @@ def _parser() -> argparse.ArgumentParser:
     i.add_argument(
         "-o",
         "--output",
-        type=Path,
+        type=_file_output,
         metavar="OUT.(csv|sto)",
         help="default: CSV on stdout; .sto: OpenSim's inverse-dynamics format",
     )
@@ -1162,7 +1162,7 @@ def _parser() -> argparse.ArgumentParser:
     ik.add_argument(
         "-o",
         "--output",
-        type=Path,
+        type=_file_output,
         required=True,
         metavar="ANGLES.csv|ANGLES.mot",
         help="angles CSV [rad] with marker errors, or an OpenSim .mot [deg] (with "
@@ -1372,7 +1372,7 @@ def _parser() -> argparse.ArgumentParser:
     _add_angles_args(vw, required=False, motion=False)
     vw.add_argument(
         "--html",
-        type=Path,
+        type=_file_output,
         metavar="FILE.html",
         help="write a self-contained page of the scene and animation and exit",
     )
@@ -1465,11 +1465,44 @@ FILE_OUTPUTS = {
 }
 #: Commands whose output is a folder (written into a fresh folder that is swapped in at the end).
 FOLDER_OUTPUTS = frozenset({"cases", "spine-forces", "surrogate", "muscle", "fem", "reproduce"})
-_INPUTS = ("urdf", "angles", "cohort", "loads", "markers", "marker_set", "distribution")
+#: The options that name a file a command reads (--coordinate-map only when it is a FILE.toml).
+_INPUTS = (
+    "urdf",
+    "angles",
+    "coordinate_map",
+    "cohort",
+    "loads",
+    "markers",
+    "marker_set",
+    "distribution",
+)
 
 
 def _inputs(args: argparse.Namespace) -> list[Path]:
-    return [Path(v) for a in _INPUTS if (v := getattr(args, a, None)) is not None]
+    """Every file the command will read: those its options name, and those named inside them
+    (the data files of a loads TOML, the meshes of a URDF). No output may be one of them, by
+    path or inode; ``_run`` checks that before any work."""
+    from humanbody.files import urdf_mesh_files
+    from humanbody.loads import loads_data_files
+
+    given = {a: Path(v) for a in _INPUTS if (v := getattr(args, a, None)) is not None}
+    if "coordinate_map" in given and given["coordinate_map"].suffix.lower() != ".toml":
+        del given["coordinate_map"]  # a shipped map's name (opensim, ...), not a file
+    inputs = list(given.values())
+    if "loads" in given:
+        inputs += loads_data_files(given["loads"])
+    if "urdf" in given:
+        inputs += urdf_mesh_files(given["urdf"], getattr(args, "package_dir", None) or ())
+    return inputs
+
+
+def _file_output(text: str) -> Path:
+    """An argparse type for an output that is one file: a name ending in a slash is refused."""
+    import os
+
+    if text.endswith(tuple({"/", os.sep, os.altsep or "/"})) or Path(text).name in ("", "..", "."):
+        raise argparse.ArgumentTypeError(f"{text}: names a folder; give a file name")
+    return Path(text)
 
 
 def _shown(args: argparse.Namespace, text: str) -> str:

@@ -3,6 +3,12 @@
 Every writer of the package (``urdf.write``, the viewer's HTML export and the ``reports`` layer)
 goes through :func:`write_text` (or, for Parquet tables, :func:`write_parquet`), so a failure
 never leaves a partial file behind.
+
+Temporary files are private: each is created beside its target with an unpredictable name
+(``tempfile.mkstemp``: ``O_CREAT | O_EXCL | O_NOFOLLOW``, so nothing already there, a symbolic
+link included, is opened or followed), written through the descriptor ``mkstemp`` returned and
+renamed over the target. A set of files that belong together (``ik``'s ``.mot`` and its
+``_marker_errors.sto``) is written with :func:`write_texts`: all of them or none.
 """
 
 from __future__ import annotations
@@ -14,8 +20,10 @@ import os
 import shutil
 import stat
 import tempfile
+import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
+from typing import IO, Any
 
 import numpy as np
 import numpy.typing as npt
@@ -53,6 +61,35 @@ def _same_file(a: Path, b: Path) -> bool:
         return a.resolve() == b.resolve() or (a.exists() and b.exists() and a.samefile(b))
     except OSError:
         return False
+
+
+def _identity(path: Path) -> tuple[int, int] | None:
+    try:
+        st = path.stat()
+    except OSError:
+        return None
+    return (st.st_dev, st.st_ino)
+
+
+def _held_inputs(folder: Path, inputs: Sequence[str | Path]) -> str | None:
+    """The first of ``inputs`` that lies inside ``folder`` (links resolved) or is, by inode,
+    a file inside it (a hard link); None if none is."""
+    root = folder.resolve()
+    identities: dict[tuple[int, int], str] = {}
+    for given in inputs:
+        if Path(given).resolve().is_relative_to(root):
+            return str(given)
+        key = _identity(Path(given))
+        if key is not None:
+            identities.setdefault(key, str(given))
+    for parent, _, names in os.walk(folder):  # links inside are not followed
+        for name in names:
+            entry = Path(parent) / name
+            with contextlib.suppress(OSError):
+                st = entry.lstat()
+                if stat.S_ISREG(st.st_mode) and (st.st_dev, st.st_ino) in identities:
+                    return identities[(st.st_dev, st.st_ino)]
+    return None
 
 
 def check_output_file(
@@ -115,9 +152,9 @@ def check_output_dir(
             raise OutputError(
                 flag, path, "folder was not written by humanbody; --overwrite replaces only those"
             )
-        for given in inputs:
-            if Path(given).resolve().is_relative_to(path.resolve()):
-                raise OutputError(flag, path, f"holds the input {given}; choose another folder")
+        held = _held_inputs(path, inputs)
+        if held is not None:
+            raise OutputError(flag, path, f"holds the input {held}; choose another folder")
     ancestor = path if path.is_dir() else path.parent
     while not ancestor.exists():
         ancestor = ancestor.parent
@@ -164,6 +201,57 @@ def output_dir(
         raise
 
 
+def _default_mode() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+#: The permissions of a file written here: a new file's under the process's umask (``mkstemp``
+#: makes its temporaries 0600, private until renamed).
+_MODE = _default_mode()
+
+
+def _open_temporary(
+    path: Path, *, binary: bool = False, newline: str | None = None
+) -> tuple[IO[Any], Path]:
+    """A new private file beside ``path``, opened for writing, and its path.
+
+    Created by ``tempfile.mkstemp`` (``O_CREAT | O_EXCL | O_NOFOLLOW``, an unpredictable name
+    ``.NAME.XXXXXXXX.tmp``): a file or link already there is never opened or followed.
+    """
+    fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        if hasattr(os, "fchmod"):
+            os.fchmod(fd, _MODE)
+        if binary:
+            fh: IO[Any] = os.fdopen(fd, "wb")
+        else:
+            fh = os.fdopen(fd, "w", encoding="utf-8", newline=newline)
+    except BaseException:
+        os.close(fd)
+        os.unlink(name)
+        raise
+    return fh, Path(name)
+
+
+@contextlib.contextmanager
+def _replacing(
+    path: str | Path, *, binary: bool = False, newline: str | None = None
+) -> Iterator[IO[Any]]:
+    """A private temporary file to write ``path``'s new content into, renamed over ``path``
+    when the block ends; on any failure it is removed and ``path`` is left as it was."""
+    target = _regular_target(path)
+    fh, tmp = _open_temporary(target, binary=binary, newline=newline)
+    try:
+        with fh:
+            yield fh
+        os.replace(tmp, target)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
 def _regular_target(path: str | Path) -> Path:
     """``path``, if it is new or a regular file; a device, pipe, folder or link is refused."""
     path = Path(path)
@@ -184,20 +272,16 @@ def save_figure(figure: object, path: str | Path, *, dpi: int = 90) -> Path:
 
 
 def write_bytes(path: str | Path, data: bytes) -> Path:
-    """Write ``data`` to ``path`` through a temporary file renamed over it (no partial file)."""
-    path = _regular_target(path)
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        tmp.write_bytes(data)
-        tmp.replace(path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    return path
+    """Write ``data`` to ``path`` through a private temporary file renamed over it (no
+    partial file)."""
+    with _replacing(path, binary=True) as fh:
+        fh.write(data)
+    return Path(path)
 
 
 def write_text(path: str | Path, text: str) -> Path:
-    """Write ``text`` to ``path`` through a temporary file renamed over it (no partial file).
+    """Write ``text`` to ``path`` through a private temporary file renamed over it (no partial
+    file; see the module docstring).
 
     The target must be a regular file or a new path: a device node, pipe, socket, folder or
     symbolic link is refused (``OutputError``), never replaced.
@@ -206,15 +290,73 @@ def write_text(path: str | Path, text: str) -> Path:
         OutputError: The target is not a regular file.
         OSError: The file cannot be written; the temporary file is removed first.
     """
-    path = _regular_target(path)
-    tmp = path.with_name(f".{path.name}.tmp")
+    with _replacing(path) as fh:
+        fh.write(text)
+    return Path(path)
+
+
+def write_texts(items: Sequence[tuple[str | Path, str]]) -> list[Path]:
+    """Write several files that belong together: all of them, or none.
+
+    Each text goes to a private temporary file beside its target first (a full disk stops
+    here, with every target as it was); then each temporary is renamed over its target, the
+    previous file moved aside into a private folder. If a rename fails, the ones already done
+    are rolled back (previous files put back, new ones removed) before the error is raised.
+    The guarantee covers failures this process sees (a full disk, a vanished folder, an
+    interrupt between the renames), not a power cut in the middle of the renames.
+
+    Raises:
+        OutputError: A target is not a regular file (nothing written).
+        OSError: A file cannot be written or renamed (every target left as it was).
+    """
+    targets = [_regular_target(p) for p, _ in items]
+    temps: list[Path] = []
     try:
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(path)
+        for target, (_, text) in zip(targets, items, strict=True):
+            fh, tmp = _open_temporary(target)
+            temps.append(tmp)
+            with fh:
+                fh.write(text)
+        _swap_in(list(zip(temps, targets, strict=True)))
     except BaseException:
-        tmp.unlink(missing_ok=True)
+        for tmp in temps:
+            tmp.unlink(missing_ok=True)
         raise
-    return path
+    return targets
+
+
+def _swap_in(pairs: Sequence[tuple[Path, Path]]) -> None:
+    """Rename each temporary over its target, all or (rolled back) none."""
+    done: list[tuple[Path, Path | None]] = []  # (target, its previous file moved aside)
+    aside: list[Path] = []  # the private folders holding previous files
+    try:
+        for tmp, target in pairs:
+            saved = None
+            if os.path.lexists(target):
+                folder = Path(
+                    tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent)
+                )
+                aside.append(folder)
+                saved = folder / target.name
+                os.replace(target, saved)
+            try:
+                os.replace(tmp, target)
+            except BaseException:
+                if saved is not None:
+                    os.replace(saved, target)
+                raise
+            done.append((target, saved))
+    except BaseException:
+        for target, saved in reversed(done):
+            with contextlib.suppress(OSError):
+                if saved is not None:
+                    os.replace(saved, target)
+                else:
+                    target.unlink()
+        raise
+    finally:
+        for folder in aside:
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 def _fmt(value: object) -> object:
@@ -301,21 +443,14 @@ def write_column_chunks(
     Raises:
         OSError: The file cannot be written; the temporary file is removed first.
     """
-    path = _regular_target(path)
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        with tmp.open("w", encoding="utf-8", newline="") as fh:
-            fh.write(_header_text(header))
-            for columns in chunks:
-                if len(columns) != len(header):
-                    raise ValueError(f"{len(columns)} columns for a header of {len(header)}")
-                for text in _rows_text(columns):
-                    fh.write(text)
-        tmp.replace(path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    return path
+    with _replacing(path, newline="") as fh:
+        fh.write(_header_text(header))
+        for columns in chunks:
+            if len(columns) != len(header):
+                raise ValueError(f"{len(columns)} columns for a header of {len(header)}")
+            for text in _rows_text(columns):
+                fh.write(text)
+    return Path(path)
 
 
 def write_parquet(
@@ -331,24 +466,49 @@ def write_parquet(
         import pyarrow.parquet as pq
     except ImportError:
         return None
-    path = _regular_target(path)
-    tmp = path.with_name(f".{path.name}.tmp")
-    writer = None
-    try:
-        for columns in chunks:
-            table = pa.table(
-                {name: np.asarray(col) for name, col in zip(header, columns, strict=True)}
-            )
+    with _replacing(path, binary=True) as fh:
+        writer = None
+        try:
+            for columns in chunks:
+                table = pa.table(
+                    {name: np.asarray(col) for name, col in zip(header, columns, strict=True)}
+                )
+                if writer is None:
+                    writer = pq.ParquetWriter(fh, table.schema)
+                writer.write_table(table)
             if writer is None:
-                writer = pq.ParquetWriter(tmp, table.schema)
-            writer.write_table(table)
-        if writer is None:
-            raise ValueError("no rows to write")
-        writer.close()
-        tmp.replace(path)
-    except BaseException:
-        if writer is not None:
-            writer.close()
-        tmp.unlink(missing_ok=True)
-        raise
-    return path
+                raise ValueError("no rows to write")
+        finally:
+            if writer is not None:
+                writer.close()
+    return Path(path)
+
+
+def urdf_mesh_files(urdf: str | Path, package_dirs: Sequence[str | Path] = ()) -> list[Path]:
+    """Every existing file a URDF's ``<mesh filename=...>`` may name, looked up as the viewer
+    does (``file://``, absolute paths, ``package://NAME/...`` and relative paths in the URDF's
+    folder and ``package_dirs``): inputs an output may not replace.
+
+    Lenient: a URDF that is not a regular file or does not parse names none (its reader says
+    why); a name found in several folders gives each, as any of them may be the one opened.
+    """
+    path = Path(urdf)
+    try:
+        if not stat.S_ISREG(path.stat().st_mode):
+            return []
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError):
+        return []
+    folders = [path.resolve().parent, *(Path(d) for d in package_dirs)]
+    found: list[Path] = []
+    for mesh in root.iter("mesh"):
+        name = mesh.get("filename") or ""
+        scheme, sep, rest = name.partition("://")
+        if sep and scheme in ("package", "model"):
+            candidates = [d / rest for d in folders]
+        elif sep:
+            candidates = [Path(rest)] if scheme == "file" else []
+        else:
+            candidates = [Path(name)] if Path(name).is_absolute() else [d / name for d in folders]
+        found += [c for c in candidates if name and c.is_file()]
+    return list(dict.fromkeys(found))

@@ -205,6 +205,27 @@ def read_loads(
     return ExternalLoads(tuple(out), src)
 
 
+def loads_data_files(path: str | Path) -> list[Path]:
+    """The data files a loads TOML names (its ``datafile``, top level and per load), as
+    :func:`read_loads` opens them: inputs an output may not replace.
+
+    Lenient: a C3D, or a file that cannot be read as TOML, names none (``read_loads`` says
+    why).
+    """
+    path = Path(path)
+    if path.suffix.lower() != ".toml" or not path.is_file():
+        return []
+    try:
+        doc = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+        return []
+    tables = doc.get("loads")
+    names = [doc.get("datafile")]
+    if isinstance(tables, dict):
+        names += [t.get("datafile") for t in tables.values() if isinstance(t, dict)]
+    return list(dict.fromkeys(path.parent / n for n in names if isinstance(n, str) and n))
+
+
 def _frame(src: str, name: str, table: dict[str, Any], key: str, default: str) -> str:
     value = table.get(key, default)
     if not isinstance(value, str) or not value:

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
-from humanbody.files import write_columns, write_text
+from humanbody.files import write_columns, write_texts
 from humanbody.ik import IKResult
 from humanbody.reports.sto import sto_text
 
@@ -82,11 +82,11 @@ def marker_errors_text(result: IKResult) -> str:
 
 
 def write_angles_mot(result: IKResult, path: str | Path) -> list[Path]:
-    """Write the ``.mot`` and its ``_marker_errors.sto``; return both paths."""
-    return [
-        write_text(path, mot_text(result)),
-        write_text(marker_errors_path(path), marker_errors_text(result)),
-    ]
+    """Write the ``.mot`` and its ``_marker_errors.sto``, both or neither (``write_texts``:
+    a full disk or a failed rename leaves both as they were); return both paths."""
+    return write_texts(
+        [(path, mot_text(result)), (marker_errors_path(path), marker_errors_text(result))]
+    )
 
 
 def write_angles(result: IKResult, path: str | Path) -> list[Path]:
