@@ -44,6 +44,7 @@ class OutputError(HumanbodyError, OSError):
 
 def _kind(mode: int) -> str:
     for test, name in (
+        (stat.S_ISREG, "a file"),
         (stat.S_ISDIR, "a folder"),
         (stat.S_ISCHR, "a character device"),
         (stat.S_ISBLK, "a block device"),
@@ -499,7 +500,7 @@ def urdf_mesh_files(urdf: str | Path, package_dirs: Sequence[str | Path] = ()) -
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError):
         return []
-    folders = [path.resolve().parent, *(Path(d) for d in package_dirs)]
+    folders = [path.parent, *(Path(d) for d in package_dirs)]
     found: list[Path] = []
     for mesh in root.iter("mesh"):
         name = mesh.get("filename") or ""
