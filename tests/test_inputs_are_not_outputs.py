@@ -163,17 +163,22 @@ def test_ik_output_may_not_be_the_markers_by_inode(folder):
 
 
 @pytest.mark.parametrize(
-    ("argv", "given", "variant"), _cases(FOLDER_COMMANDS, ("inside", "hardlink"))
+    ("argv", "given", "variant"), _cases(FOLDER_COMMANDS, ("inside", "link", "hardlink"))
 )
 def test_overwritten_folder_may_hold_no_input(folder, argv, given, variant):
     """``--overwrite -o OUT`` where OUT, a folder humanbody wrote, holds an input (moved in
-    and named there, or a hard link of one outside) is refused; OUT and the input stay."""
+    and named there, a symbolic link to one outside named there, or a hard link of one
+    outside) is refused; OUT and the input stay."""
     out = folder / "out"
     out.mkdir()
     (out / ".humanbody").write_text("written by humanbody\n")
     if variant == "inside":
         os.replace(given, out / Path(given).name)
         argv = [str(out / Path(given).name) if a == given else a for a in argv]
+    elif variant == "link":  # named through a symbolic link inside, the file outside
+        named = out / f"named{Path(given).suffix}"
+        named.symlink_to(folder / given)
+        argv = [str(named) if a == given else a for a in argv]
     else:
         os.link(given, out / "copy")
     before = _snapshot(folder)

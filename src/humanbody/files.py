@@ -73,12 +73,13 @@ def _identity(path: Path) -> tuple[int, int] | None:
 
 
 def _held_inputs(folder: Path, inputs: Sequence[str | Path]) -> str | None:
-    """The first of ``inputs`` that lies inside ``folder`` (links resolved) or is, by inode,
-    a file inside it (a hard link); None if none is."""
-    root = folder.resolve()
+    """The first of ``inputs`` that lies inside ``folder`` (as named, or with links resolved)
+    or is, by inode, a file inside it (a hard link); None if none is."""
+    root, named = folder.resolve(), Path(os.path.abspath(folder))
     identities: dict[tuple[int, int], str] = {}
     for given in inputs:
-        if Path(given).resolve().is_relative_to(root):
+        inside = Path(os.path.abspath(given)).is_relative_to(named)
+        if inside or Path(given).resolve().is_relative_to(root):
             return str(given)
         key = _identity(Path(given))
         if key is not None:
