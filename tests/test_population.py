@@ -13,7 +13,12 @@ import pytest
 
 from humanbody.builders import build_spine
 from humanbody.exceptions import PopulationTableError
-from humanbody.population import load_population, parse_population_table, sample_population
+from humanbody.population import (
+    load_population,
+    parse_population_table,
+    read_population_table,
+    sample_population,
+)
 from humanbody.spine.analysis import analyse_spine, spine_motion
 from humanbody.spine.population import EXTREME_COLUMNS, analyse_chunk
 from humanbody.subject import Sex, Subject
@@ -458,3 +463,125 @@ def test_overwrite_keeps_a_distribution_table_inside_the_output(cluster, tmp_pat
     result = run_main([*argv, "--distribution", table, "--overwrite"])
     assert_bad_input(result, str(table.name))
     assert table.read_text() == GOOD
+
+
+@pytest.mark.parametrize(
+    ("row", "words"),
+    [
+        ("female,0.5,1.62,0.06,62.0,10.0,1", "row 2 height_mass_r: 1: expected a correlation in"),
+        ("female,0.5,1.62,1e-300,62.0,10.0,0.4", "row 2 height_sd_m: 1e-300: expected an SD in"),
+        ("female,0.5,1.62,0.06,62.0,1e200,0.4", "row 2 mass_sd_kg: 1e+200: expected an SD in"),
+        # only very tall / very heavy people: no draw within the bounds (it looped for ever)
+        ("female,1.0,3.5,0.01,62.0,10.0,0.4", "stature 3.5 +- 0.04 m"),
+        ("female,1.0,1.62,0.06,400,5,0.4", "these bounds exclude every draw"),
+    ],
+)
+def test_distributions_that_cannot_be_sampled_are_refused(tmp_path, row, words):
+    """A correlation of 1, a tiny or huge SD (LinAlgError, OverflowError on the workers), or
+    bounds that admit no subject: refused before any work, naming the field or the bounds."""
+    path = tmp_path / "t.csv"
+    path.write_text(f"{GOOD.splitlines()[0]}\n{row}\n")
+    out = tmp_path / "out.parquet"
+    argv = ["population", "--n", "10", "--sex", "female", "--distribution", path, "-o", out]
+    assert_bad_input(run_main(argv), words)
+    assert not out.exists()
+
+
+def test_rejection_sampling_gives_up_naming_the_bounds(monkeypatch):
+    """Past MAX_DRAW_FACTOR draws a subject, the draw stops (it never ended) naming the bounds."""
+    from humanbody import population
+
+    table = parse_population_table(GOOD, "good.csv")
+    monkeypatch.setattr(population, "MAX_DRAW_FACTOR", 1)
+    monkeypatch.setattr(population, "TRUNCATE_SD", 0.01)  # accepts about 1e-4 of the draws
+    with pytest.raises(PopulationTableError, match=r"of 100 subjects after .* within 0.01 SD"):
+        population._draw(np.random.default_rng(0), table.rows[Sex.MALE], 100)
+
+
+def test_population_seed_out_of_range_is_refused(tmp_path):
+    out = tmp_path / "out.parquet"
+    assert_bad_input(
+        run_main(["population", "--n", "10", "--seed", "-1", "-o", out]),
+        "--seed -1: expected an integer in [0, 4294967295]",
+    )
+    with pytest.raises(PopulationTableError, match="seed"):
+        sample_population(10, seed=-1)
+    assert not out.exists()
+
+
+def test_distribution_with_bom_and_crlf_is_read(cluster, tmp_path):
+    """A UTF-8 byte-order mark and CRLF line ends (Excel's CSV): read as without them (it was
+    refused, 'columns: missing sex')."""
+    path = tmp_path / "bom.csv"
+    path.write_bytes(b"\xef\xbb\xbf" + GOOD.replace("\n", "\r\n").encode())
+    read = read_population_table(path)
+    assert read.rows == parse_population_table(GOOD, "good.csv").rows
+    out = tmp_path / "out.parquet"
+    argv = ["population", "--n", "20", "--distribution", path, "--no-report"]
+    status, _, err = run_main([*argv, "--scheduler", cluster.scheduler_address, "-o", out])
+    assert status == 0, err
+    assert json.loads((out / "_summary.json").read_text())["subjects_written"] == 20
+    assert read.key == str(path)
+
+
+def _loopback_server(handler):
+    import socketserver
+
+    server = socketserver.ThreadingTCPServer(("127.0.0.1", 0), handler)
+    server.daemon_threads = True
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server, f"tcp://127.0.0.1:{server.server_address[1]}"
+
+
+def test_an_address_that_is_not_a_dask_scheduler_is_refused_in_seconds(tmp_path, monkeypatch):
+    """An HTTP server on loopback (Dask's client read its reply as a 3 EiB frame, or waited
+    300 s), and one that speaks first with other bytes: one line naming the address."""
+    import http.server
+
+    from humanbody.reports import population as rp
+
+    monkeypatch.setattr(rp, "CONNECT_TIMEOUT_S", 0.5)
+
+    class Banner(http.server.BaseHTTPRequestHandler):
+        def handle(self):
+            self.wfile.write(b"SSH-2.0-OpenSSH_9.6\r\n")
+
+    for handler, words in (
+        (http.server.SimpleHTTPRequestHandler, "no Dask handshake within 0.5 s"),
+        (Banner, "it announced a first message of"),
+    ):
+        server, address = _loopback_server(handler)
+        out = tmp_path / "out.parquet"
+        start = time.perf_counter()
+        try:
+            result = run_main(["population", "--n", "10", "--scheduler", address, "-o", out])
+        finally:
+            server.shutdown()
+            server.server_close()
+        assert time.perf_counter() - start < 5.0
+        assert_bad_input(result, f"--scheduler {address}: the address answered, but not as a")
+        assert words in result[2]
+        assert not out.exists()
+
+
+def test_a_scheduler_without_workers_is_refused_after_a_bounded_wait(tmp_path, monkeypatch):
+    from humanbody.reports import population as rp
+
+    monkeypatch.setattr(rp, "WORKER_TIMEOUT_S", 0.5)
+    with distributed.LocalCluster(  # a scheduler no worker will ever join
+        n_workers=0,
+        processes=False,
+        protocol="tcp",
+        host="127.0.0.1",
+        dashboard_address="127.0.0.1:0",
+    ) as empty:
+        out = tmp_path / "out.parquet"
+        start = time.perf_counter()
+        result = run_main(
+            ["population", "--n", "10", "--scheduler", empty.scheduler_address, "-o", out]
+        )
+        assert time.perf_counter() - start < 5.0
+    assert_bad_input(
+        result, f"--scheduler {empty.scheduler_address}: no Dask worker joined the scheduler"
+    )
+    assert not out.exists()

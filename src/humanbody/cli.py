@@ -1523,7 +1523,8 @@ def _check_bounds(args: argparse.Namespace) -> None:
             raise UsageError(
                 f"--start-deg/--stop-deg/--step-deg give more than {MAX_FEM_ANGLES:,} angles"
             )
-    if args.command == "surrogate" and not SEED_RANGE[0] <= args.seed <= SEED_RANGE[1]:
+    seeded = args.command in ("surrogate", "population")
+    if seeded and not SEED_RANGE[0] <= args.seed <= SEED_RANGE[1]:
         raise UsageError(f"--seed {args.seed}: expected an integer in [0, {SEED_RANGE[1]}]")
 
 

@@ -160,12 +160,21 @@ class PopulationTableError(HumanbodyError, ValueError):
 class SchedulerUnreachable(HumanbodyError, ConnectionError):
     """A Dask scheduler address does not answer."""
 
-    def __init__(self, address: str, timeout: float, reason: str) -> None:
+    def __init__(
+        self,
+        address: str,
+        timeout: float,
+        reason: str,
+        *,
+        problem: str | None = None,
+        expected: str = "local or tcp://HOST:PORT of a running scheduler",
+    ) -> None:
+        # problem: what went wrong (default: nothing answered within the timeout)
         self.address, self.timeout, self.reason = address, timeout, reason
-        super().__init__(
-            f"--scheduler {address}: no Dask scheduler answered within {timeout:g} s ({reason}); "
-            "expected local or tcp://HOST:PORT of a running scheduler"
+        what = (
+            problem if problem is not None else f"no Dask scheduler answered within {timeout:g} s"
         )
+        super().__init__(f"--scheduler {address}: {what} ({reason}); expected {expected}")
 
 
 class WrapGeometryError(HumanbodyError, ValueError):

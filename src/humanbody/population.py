@@ -20,6 +20,20 @@ DEFAULT_POPULATION = "ANSUR2_2012"
 _FILES = {"ANSUR2_2012": "ansur2_2012"}
 #: Draws beyond this many SDs from the mean are drawn again.
 TRUNCATE_SD = 4.0
+#: Accepted SDs of a distribution table: below, the covariance underflows or is singular;
+#: above, the spread is wider than the accepted subject range itself (or overflows).
+HEIGHT_SD_RANGE_M = (1e-4, HEIGHT_RANGE_M[1] - HEIGHT_RANGE_M[0])
+MASS_SD_RANGE_KG = (1e-3, MASS_RANGE_KG[1] - MASS_RANGE_KG[0])
+#: Largest |correlation| accepted: at 1 the bivariate normal is degenerate (Cholesky fails).
+MAX_CORRELATION = 0.999
+#: Rejection sampling: a sex whose accepted share of draws (estimated from ACCEPTANCE_TRIAL
+#: draws) is below MIN_ACCEPTANCE is refused before any work, and a draw gives up after
+#: MAX_DRAW_FACTOR times the subjects asked for (never reached above MIN_ACCEPTANCE).
+MIN_ACCEPTANCE = 0.01
+ACCEPTANCE_TRIAL = 20_000
+MAX_DRAW_FACTOR = 1_000
+#: Accepted seeds (numpy's SeedSequence takes integers >= 0; the CLI's range).
+SEED_RANGE = (0, 2**32 - 1)
 SEXES = ("female", "male", "both")
 _COLUMNS = (
     "sex",
@@ -105,7 +119,10 @@ def parse_population_table(
             not positive, a share outside [0, 1], a correlation outside [-1, 1], a sex unknown
             or repeated, or no row.
     """
-    reader = csv.DictReader(io.StringIO(text))
+    # a UTF-8 byte-order mark and CRLF line ends are accepted (README); cells are stripped
+    reader = csv.DictReader(io.StringIO(text.removeprefix("\ufeff"), newline=""))
+    if reader.fieldnames is not None:
+        reader.fieldnames = [f.strip() for f in reader.fieldnames]
     missing = [c for c in _COLUMNS if c not in (reader.fieldnames or [])]
     if missing:
         raise PopulationTableError(src, "columns", f"missing {', '.join(missing)}")
@@ -119,20 +136,31 @@ def parse_population_table(
         if Sex(sex_text) in rows:
             raise PopulationTableError(src, f"row {row} sex", f"{sex_text} given twice")
         v = {c: _number(src, row, rec, c) for c in _COLUMNS[1:]}
-        for name in ("height_mean_m", "height_sd_m", "mass_mean_kg", "mass_sd_kg"):
+        for name in ("height_mean_m", "mass_mean_kg"):
             if v[name] <= 0:
                 raise PopulationTableError(
                     src, f"row {row} {name}", f"{v[name]:g}: expected a number > 0"
+                )
+        for name, (lo, hi), unit in (
+            ("height_sd_m", HEIGHT_SD_RANGE_M, "m"),
+            ("mass_sd_kg", MASS_SD_RANGE_KG, "kg"),
+        ):
+            if not lo <= v[name] <= hi:
+                raise PopulationTableError(
+                    src,
+                    f"row {row} {name}",
+                    f"{v[name]:g}: expected an SD in [{lo:g}, {hi:g}] {unit}",
                 )
         if not 0 <= v["share"] <= 1:
             raise PopulationTableError(
                 src, f"row {row} share", f"{v['share']:g}: expected a number in [0, 1]"
             )
-        if not -1 <= v["height_mass_r"] <= 1:
+        if not -MAX_CORRELATION <= v["height_mass_r"] <= MAX_CORRELATION:
             raise PopulationTableError(
                 src,
                 f"row {row} height_mass_r",
-                f"{v['height_mass_r']:g}: expected a correlation in [-1, 1]",
+                f"{v['height_mass_r']:g}: expected a correlation in [-{MAX_CORRELATION:g}, "
+                f"{MAX_CORRELATION:g}] (at +-1 stature and mass are not a bivariate normal)",
             )
         rows[Sex(sex_text)] = SexDistribution(
             v["share"],
@@ -164,16 +192,14 @@ def read_population_table(path: str | Path) -> PopulationTable:
         PopulationTableError: The file cannot be read or a value is refused.
     """
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        text = Path(path).read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as err:
         raise PopulationTableError(str(path), "file", f"cannot be read ({err})") from None
     return parse_population_table(text, str(path))
 
 
-def _draw(
-    rng: np.random.Generator, d: SexDistribution, n: int
-) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-    """``n`` (height, mass) pairs of the truncated bivariate normal."""
+def _moments(d: SexDistribution) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Mean, covariance and the truncation box (lo, hi) of one sex's distribution."""
     mean = np.array([d.height_mean, d.mass_mean])
     cov = np.array(
         [
@@ -187,9 +213,70 @@ def _draw(
     hi = np.minimum(
         mean + TRUNCATE_SD * np.sqrt(np.diag(cov)), [HEIGHT_RANGE_M[1], MASS_RANGE_KG[1]]
     )
+    return mean, cov, lo, hi
+
+
+def _bounds_text(d: SexDistribution) -> str:
+    """The bounds a draw must lie within, as the message of a refused table says them."""
+    return (
+        f"a subject must lie within {TRUNCATE_SD:g} SD of the mean, stature "
+        f"{d.height_mean:g} +- {TRUNCATE_SD * d.height_sd:.4g} m and mass {d.mass_mean:g} +- "
+        f"{TRUNCATE_SD * d.mass_sd:.4g} kg, and in the subject range [{HEIGHT_RANGE_M[0]:g}, "
+        f"{HEIGHT_RANGE_M[1]:g}] m, [{MASS_RANGE_KG[0]:g}, {MASS_RANGE_KG[1]:g}] kg"
+    )
+
+
+def check_drawable(src: str, sex: Sex, d: SexDistribution) -> float:
+    """The share of draws that rejection sampling of ``d`` accepts (estimated from
+    ``ACCEPTANCE_TRIAL`` draws of a fixed stream), checked to be >= ``MIN_ACCEPTANCE``.
+
+    Raises:
+        PopulationTableError: The bounds admit no subject (or fewer than MIN_ACCEPTANCE of
+            the draws), naming them.
+    """
+    mean, cov, lo, hi = _moments(d)
+    if np.all(lo <= hi):
+        rng = np.random.default_rng(0)
+        x = rng.multivariate_normal(mean, cov, size=ACCEPTANCE_TRIAL, method="cholesky")
+        share = float(np.mean(np.all((x >= lo) & (x <= hi), axis=1)))
+    else:
+        share = 0.0
+    if share < MIN_ACCEPTANCE:
+        raise PopulationTableError(
+            src,
+            f"{sex} row",
+            f"{_bounds_text(d)}: "
+            + (
+                "these bounds exclude every draw"
+                if share == 0
+                else f"these bounds admit {share:.2%} of the draws"
+            )
+            + f"; expected a table whose bounds admit at least {MIN_ACCEPTANCE:.0%}",
+        )
+    return share
+
+
+def _draw(
+    rng: np.random.Generator, d: SexDistribution, n: int
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """``n`` (height, mass) pairs of the truncated bivariate normal.
+
+    Raises:
+        PopulationTableError: More than ``MAX_DRAW_FACTOR`` draws per subject were needed.
+    """
+    mean, cov, lo, hi = _moments(d)
     out = np.empty((0, 2))
+    drawn, limit = 0, MAX_DRAW_FACTOR * max(n, 16)
     while len(out) < n:
-        x = rng.multivariate_normal(mean, cov, size=max(n - len(out), 16), method="cholesky")
+        if drawn > limit:
+            raise PopulationTableError(
+                "population",
+                "draw",
+                f"{len(out)} of {n} subjects after {drawn:,} draws: {_bounds_text(d)}",
+            )
+        size = max(n - len(out), 16)
+        x = rng.multivariate_normal(mean, cov, size=size, method="cholesky")
+        drawn += size
         out = np.vstack([out, x[np.all((x >= lo) & (x <= hi), axis=1)]])
     return out[:n, 0].copy(), out[:n, 1].copy()
 
@@ -269,14 +356,24 @@ def population_plan(
         raise PopulationTableError("population", "n", f"{n!r}: expected an integer >= 1")
     if sex not in SEXES:
         raise PopulationTableError("population", "sex", f"{sex!r}: expected one of {SEXES}")
+    ok_seed = isinstance(seed, int | np.integer) and not isinstance(seed, bool)
+    if not (ok_seed and SEED_RANGE[0] <= seed <= SEED_RANGE[1]):
+        raise PopulationTableError(
+            "population", "seed", f"{seed!r}: expected an integer in [0, {SEED_RANGE[1]}]"
+        )
     tab = load_population(table) if isinstance(table, str) else table
     if sex == "both":
         sexes = [s for s in (Sex.FEMALE, Sex.MALE) if s in tab.rows]
         if sum(tab.rows[s].share for s in sexes) <= 0:
             raise PopulationTableError(tab.key, "share", "all shares are 0")
+        drawn = [s for s in sexes if tab.rows[s].share > 0]
     elif Sex(sex) not in tab.rows:
         raise PopulationTableError(tab.key, "sex", f"the table has no {sex} row")
-    return PopulationPlan(n, sex, seed, tab)
+    else:
+        drawn = [Sex(sex)]
+    for s in drawn:  # rejection sampling that cannot finish is refused before any work
+        check_drawable(tab.key, s, tab.rows[s])
+    return PopulationPlan(n, sex, int(seed), tab)
 
 
 def sample_population(
@@ -305,6 +402,7 @@ __all__ = [
     "PopulationPlan",
     "PopulationTable",
     "SexDistribution",
+    "check_drawable",
     "load_population",
     "parse_population_table",
     "population_plan",

@@ -28,6 +28,8 @@ RETRIES = 2
 LOCAL_DASHBOARD = "127.0.0.1:0"
 #: Seconds to wait for a ``--scheduler`` to answer.
 CONNECT_TIMEOUT_S = 3.0
+#: Seconds to wait for a ``--scheduler`` without workers to gain one before refusing it.
+WORKER_TIMEOUT_S = 10.0
 #: Bytes of Parquet per subject, measured (about 110 B: 16 float64/int64 columns, compressed),
 #: with a margin, to refuse an ``--n`` the output disk cannot hold.
 BYTES_PER_SUBJECT = 200
@@ -110,11 +112,98 @@ def connect(scheduler: str, workers: int):
         except BaseException:
             cluster.close()
             raise
+    probe_scheduler(scheduler)
     try:
-        return Client(scheduler, timeout=CONNECT_TIMEOUT_S), None
-    except (OSError, TimeoutError, ValueError) as err:
+        client = Client(scheduler, timeout=CONNECT_TIMEOUT_S)
+    except (OSError, TimeoutError, ValueError, MemoryError) as err:
         reason = str(err).splitlines()[0] if str(err) else type(err).__name__
         raise SchedulerUnreachable(scheduler, CONNECT_TIMEOUT_S, reason) from None
+    try:
+        client.wait_for_workers(1, timeout=WORKER_TIMEOUT_S)
+    except (TimeoutError, OSError) as err:
+        client.close()
+        raise SchedulerUnreachable(
+            scheduler,
+            WORKER_TIMEOUT_S,
+            "the scheduler answered but has no worker",
+            problem=f"no Dask worker joined the scheduler within {WORKER_TIMEOUT_S:g} s",
+            expected="a scheduler with at least one worker (dask worker ADDRESS)",
+        ) from err
+    return client, None
+
+
+#: Most bytes a Dask handshake (the first message a scheduler sends, a small msgpack dict) may
+#: announce; a larger length is not a Dask scheduler speaking.
+_HANDSHAKE_MAX_BYTES = 1 << 20
+
+
+def probe_scheduler(address: str, timeout: float | None = None) -> None:
+    """Refuse, within ``timeout`` seconds, a ``tcp://`` address that is not a Dask scheduler.
+
+    A Dask server sends its handshake as soon as a connection is accepted: an 8-byte length,
+    then a msgpack dict naming ``compression``, ``python`` and ``pickle-protocol``. Anything
+    else (silence, an HTTP or SSH server's bytes, a length of exabytes) is refused here, before
+    Dask's client reads it (it would try to allocate the announced length, or wait for ever).
+    Other protocols (``tls://``, ``inproc://``, ...) are left to Dask's client.
+
+    Raises:
+        SchedulerUnreachable: Nothing answers, or what answers is not a Dask scheduler.
+    """
+    import socket
+    import struct
+    from urllib.parse import urlsplit
+
+    timeout = CONNECT_TIMEOUT_S if timeout is None else timeout
+    text = address if "://" in address else f"tcp://{address}"
+    parts = urlsplit(text)
+    if parts.scheme != "tcp":
+        return
+    try:
+        host, port = parts.hostname, parts.port
+    except ValueError as err:
+        raise SchedulerUnreachable(address, timeout, f"bad port ({err})") from None
+    if not host or port is None:
+        raise SchedulerUnreachable(address, timeout, "expected tcp://HOST:PORT")
+    deadline = time.monotonic() + timeout
+
+    def not_dask(why: str) -> SchedulerUnreachable:
+        return SchedulerUnreachable(
+            address, timeout, why, problem="the address answered, but not as a Dask scheduler"
+        )
+
+    try:
+        sock = socket.create_connection((host, port), timeout=timeout)
+    except OSError as err:
+        raise SchedulerUnreachable(address, timeout, err.strerror or str(err)) from None
+    with sock:
+
+        def read(n: int) -> bytes:
+            got = b""
+            while len(got) < n:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise TimeoutError
+                sock.settimeout(left)
+                chunk = sock.recv(n - len(got))
+                if not chunk:
+                    raise ConnectionResetError
+                got += chunk
+            return got
+
+        def read_or_refuse(n: int) -> bytes:
+            try:
+                return read(n)
+            except TimeoutError:
+                raise not_dask(f"no Dask handshake within {timeout:g} s") from None
+            except OSError as err:  # reset, closed
+                raise not_dask(f"it closed the connection ({type(err).__name__})") from None
+
+        (size,) = struct.unpack("<Q", read_or_refuse(8))
+        if not 0 < size <= _HANDSHAKE_MAX_BYTES:
+            raise not_dask(f"it announced a first message of {size:,} bytes")
+        body = read_or_refuse(size)
+    if b"pickle-protocol" not in body:
+        raise not_dask("its first message is not a Dask handshake")
 
 
 def _column_summary(out: dict, name: str, x: np.ndarray, height, mass) -> None:
