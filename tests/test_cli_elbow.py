@@ -165,6 +165,10 @@ def test_motion_beyond_capacity_writes_the_geometry(tmp_path):
         (["--co-contraction", "DELT1=0.1"], "muscle='DELT1'"),
         (["--co-contraction", "TRIlong=1.5"], "activation=1.5"),
         (["--co-contraction", "TRIlong"], "MUSCLE=ACTIVATION"),
+        (
+            ["--co-contraction", "TRIlong=0.1", "--co-contraction", "TRIlong=0.05"],
+            "--co-contraction TRIlong=0.05: TRIlong given twice",
+        ),
         (["--model", "degroote"], "--model applies to --muscles biceps_brevis"),
         (["--reserve", "0"], "reserve=0.0 not accepted: expected in (0, 1000] N m"),
         (["--reserve", "nan"], "reserve=nan"),
@@ -173,6 +177,17 @@ def test_motion_beyond_capacity_writes_the_geometry(tmp_path):
 def test_bad_input(tmp_path, extra, words):
     out = tmp_path / "o"
     assert_bad_input(run_main(["muscle", "--muscles", "elbow", *LIGHT, *extra, "-o", out]), words)
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("flag", ["--start-deg", "--end-deg", "--duration", "--rate"])
+def test_built_in_motion_options_with_angles_are_refused(tmp_path, flag):
+    """--angles FILE with a built-in motion option: refused by name (it was ignored)."""
+    angles = tmp_path / "a.csv"
+    angles.write_text("t,elbow_flexion_r\n0,0.5\n0.01,0.6\n0.02,0.7\n0.03,0.8\n")
+    out = tmp_path / "o"
+    argv = ["muscle", "--muscles", "elbow", "--angles", angles, flag, "2", "-o", out]
+    assert_bad_input(run_main(argv), f"{flag} applies to the built-in motion, not to --angles")
     assert not out.exists()
 
 

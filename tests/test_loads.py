@@ -113,6 +113,26 @@ def test_per_kg_divides_by_the_given_or_the_model_mass(arm, tmp_path):
         np.testing.assert_allclose(per_kg * mass, _read_sto(tmp_path / "plain.sto")[2], rtol=1e-15)
 
 
+@pytest.mark.parametrize("value", ["0", "nan", "seventy"])
+def test_per_kg_refuses_a_bad_subject_mass_in_the_model(tmp_path, value):
+    """A model whose provenance mass is 0, NaN or text: one line naming it (was a traceback,
+    or NaN and inf written with exit 0)."""
+    from humanbody import build_arm, to_string
+    from humanbody.subject import Subject
+
+    text = to_string(build_arm(Subject(1.8, 80.0)))
+    assert '<provenance key="mass_kg" value="80.0" />' in text
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_text(text.replace('key="mass_kg" value="80.0"', f'key="mass_kg" value="{value}"'))
+    angles = tmp_path / "a.csv"
+    angles.write_text("t,elbow_flexion_r\n0,0.5\n0.01,0.5\n0.02,0.5\n")
+    out = tmp_path / "tau.csv"
+    result = run_main(["id", urdf, "--angles", angles, "--per-kg", "-o", out])
+    assert_bad_input(result, f"<provenance key=\"mass_kg\"> is '{value}', not accepted")
+    assert "give --mass KG" in result[2]
+    assert not out.exists()
+
+
 def test_subject_mass_of_a_humanbody_model(tmp_path):
     """--per-kg on a generated model divides by the subject's body mass, not the limb's."""
     from humanbody import build_arm, to_string
@@ -362,7 +382,10 @@ def test_bad_loads(arm, tmp_path, toml, words):
         (["--platform-body", "1=fore"], "--platform-body applies to --loads FILE.c3d only"),
         (["--platform-body", "0=fore"], "expected N=BODY"),
         (["--mass", "70"], "--mass applies to --per-kg only"),
-        (["--per-kg", "--mass", "-1"], "--mass -1: expected a body mass > 0 kg"),
+        (["--per-kg", "--mass", "-1"], "--mass -1: expected a body mass in [20, 300] kg"),
+        (["--per-kg", "--mass", "inf"], "--mass inf: expected a body mass in [20, 300] kg"),
+        (["--per-kg", "--mass", "1e-300"], "--mass 1e-300: expected a body mass in"),
+        (["--per-kg", "--mass", "0"], "--mass 0: expected a body mass in [20, 300] kg"),
         (["--loads", "held.txt"], "no such file"),
     ],
 )

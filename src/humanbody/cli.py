@@ -324,14 +324,33 @@ def _normalising_mass(args: argparse.Namespace, robot: object) -> float | None:
         if args.mass is not None:
             raise UsageError("--mass applies to --per-kg only")
         return None
+    from humanbody.subject import MASS_RANGE_KG
+
+    lo, hi = MASS_RANGE_KG
+    accepted = f"expected a body mass in [{lo:g}, {hi:g}] kg"
     if args.mass is not None:
-        if not (math.isfinite(args.mass) and args.mass > 0):
-            raise UsageError(f"--mass {args.mass:g}: expected a body mass > 0 kg")
+        if not (math.isfinite(args.mass) and lo <= args.mass <= hi):
+            raise UsageError(f"--mass {args.mass:g}: {accepted}")
         return float(args.mass)
     given = robot.metadata.provenance.get("mass_kg")  # type: ignore[attr-defined]
     if given is not None:
-        return float(given)
-    return float(pin.computeTotalMass(robot.model))  # type: ignore[attr-defined]
+        try:
+            mass = float(given)
+        except ValueError:
+            mass = math.nan
+        if not (math.isfinite(mass) and lo <= mass <= hi):
+            raise UsageError(
+                f"--per-kg: {args.urdf}: <provenance key=\"mass_kg\"> is {given!r}, not "
+                f"accepted: {accepted}; give --mass KG"
+            )
+        return mass
+    total = float(pin.computeTotalMass(robot.model))  # type: ignore[attr-defined]
+    if not (math.isfinite(total) and total > 0):
+        raise UsageError(
+            f"--per-kg: {args.urdf}: the model's total mass is {total:g} kg, not accepted: "
+            "expected > 0 kg; give --mass KG"
+        )
+    return total
 
 
 #: The options _add_angles_args adds besides --angles, with their values when not given.
@@ -428,7 +447,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
     import math
 
     from humanbody.files import check_output_file
-    from humanbody.ik import marker_set_path, read_marker_set, solve_ik
+    from humanbody.ik import frames_without_markers, marker_set_path, read_marker_set, solve_ik
     from humanbody.model import load_model
     from humanbody.reports.angles import FORMATS, marker_errors_path, write_angles
 
@@ -442,8 +461,10 @@ def cmd_ik(args: argparse.Namespace) -> int:
     check_output_file(args.output, flag="-o", inputs=inputs)
     if suffix == ".mot":
         check_output_file(marker_errors_path(args.output), flag="-o", inputs=inputs)
-    if args.max_gap is not None and not (math.isfinite(args.max_gap) and args.max_gap >= 0):
-        raise UsageError(f"--max-gap {args.max_gap:g}: expected a finite number >= 0 s")
+    limit = defaults.MAX_GAP_LIMIT_S
+    gap = args.max_gap
+    if gap is not None and not (math.isfinite(gap) and 0 <= gap <= limit):
+        raise UsageError(f"--max-gap {args.max_gap:g}: expected a number in [0, {limit:g}] s")
     robot = load_model(args.urdf)
     path = args.marker_set
     if path is None:
@@ -462,6 +483,17 @@ def cmd_ik(args: argparse.Namespace) -> int:
         if args.max_gap is None
         else read_markers(args.markers, max_gap_s=args.max_gap)
     )
+    # A frame without any marker of the set would be a row of NaN angles, which fk, id and
+    # OpenSim refuse: refused here, naming the frames (trim the recording, or fill its gaps).
+    empty = frames_without_markers(marker_set, data.names, data.xyz, str(args.markers))
+    if empty:
+        (a, b), more = empty[0], sum(y - x + 1 for x, y in empty[1:])
+        raise UsageError(
+            f"--markers {args.markers}: frames {a + 1}-{b + 1} (t = {data.t[a]:.6g}-"
+            f"{data.t[b]:.6g} s){f' and {more} more' if more else ''} have none of the marker "
+            f"set's {len(marker_set.markers)} markers; expected at least one in every frame "
+            "(trim the recording)"
+        )
     result = solve_ik(
         robot,
         marker_set,
@@ -472,8 +504,6 @@ def cmd_ik(args: argparse.Namespace) -> int:
         source=str(args.markers),
     )
     fitted = result.markers_used > 0
-    if not fitted.any():
-        raise UsageError(f"--markers {args.markers}: no frame has any marker of the marker set")
     written = write_angles(result, args.output)
     k = int(np.nanargmax(result.max_error))
     print(
@@ -669,6 +699,10 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
     co: dict[str, float] = {}
     for item in args.co_contraction or ():
         name, sep, value = item.partition("=")
+        if sep and name in co:  # the last would silently win
+            raise UsageError(
+                f"--co-contraction {item}: {name} given twice; expected each muscle at most once"
+            )
         try:
             co[name] = float(value)
         except ValueError:
@@ -680,6 +714,7 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
     subject = Subject(args.height, args.mass, Sex(args.sex), name="subject")
     chain = build_elbow(subject, table=args.table)
     if args.angles is not None:
+        _builtin_motion_options_with_angles(args)
         traj = _read_angles(args, load_model(chain))
         if ELBOW not in traj.joints:
             raise UsageError(f"--angles {args.angles}: no column {ELBOW} (the elbow angle)")
@@ -750,6 +785,19 @@ def _reserve_summary(res) -> str:
     )
 
 
+#: ``muscle``'s built-in motion options and their defaults (ignored by --angles: refused).
+_MUSCLE_MOTION = {"start_deg": 0.0, "end_deg": 160.0, "duration": 1.0, "rate": 1000.0}
+
+
+def _builtin_motion_options_with_angles(args: argparse.Namespace) -> None:
+    """Refuse, by name, a built-in motion option given with --angles (it would be ignored)."""
+    for flag, default in _MUSCLE_MOTION.items():
+        if getattr(args, flag) != default:
+            raise UsageError(
+                f"--{flag.replace('_', '-')} applies to the built-in motion, not to --angles"
+            )
+
+
 def cmd_muscle(args: argparse.Namespace) -> int:
     if args.muscles == "elbow":
         return _cmd_muscle_elbow(args)
@@ -772,7 +820,7 @@ def cmd_muscle(args: argparse.Namespace) -> int:
         options = FemOptions(forearm_weight=args.forearm_weight, hand_load=args.hand_load)
         fem_results = sweep(build_arm3(subject, table=args.table), options=options, progress=_tty())
         args.fmax = max(r.forces["short"] for r in fem_results)
-    builtin = {"start_deg": 0.0, "end_deg": 160.0, "duration": 1.0, "rate": 1000.0}
+    builtin = _MUSCLE_MOTION
     motion = None
     if args.angles is not None:
         from humanbody.builders import build_arm3
@@ -780,9 +828,7 @@ def cmd_muscle(args: argparse.Namespace) -> int:
         from humanbody.motion import motion_from_trajectory
         from humanbody.muscle.biceps import ELBOW
 
-        for flag, default in builtin.items():
-            if getattr(args, flag) != default:
-                raise UsageError(f"--{flag.replace('_', '-')} applies to the built-in motion")
+        _builtin_motion_options_with_angles(args)
         robot = load_model(build_arm3(subject, table=args.table))
         traj = _read_angles(args, robot)
         if ELBOW not in traj.joints:

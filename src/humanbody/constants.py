@@ -27,3 +27,7 @@ MUSCLE_AREA_M2 = 100e-6
 #: Subjects per Dask task of ``population`` (about 0.3 s of the fast path's work a task on this
 #: machine's cores: the driver's per-task costs, a Parquet part and a scheduler query, stay small).
 POPULATION_CHUNK = 10000
+
+#: Longest marker gap ``ik --max-gap`` / ``read_markers(max_gap_s=)`` may ask to fill [s]: a
+#: spline through a marker's samples says nothing of where it was for longer than this.
+MAX_GAP_LIMIT_S = 10.0

@@ -53,6 +53,9 @@ from humanbody.model import RobotModel
 MARKER_KEYS = ("frame", "offset", "weight", "landmark")
 #: Largest marker offset accepted [m]: a marker is on the body, within a segment's length.
 MAX_OFFSET_M = 2.0
+#: Accepted marker weights: > 0 and at most MAX_WEIGHT (weights are relative; a larger one
+#: squares past the float range in the fit).
+MAX_WEIGHT = 1e6
 #: Stopping tolerances of ``least_squares`` (ftol, xtol, gtol): tight enough that noise-free
 #: markers are fitted to machine precision (tested at <= 1e-6 rad).
 TOLERANCE = 1e-12
@@ -144,10 +147,12 @@ def parse_marker_set(
             not isinstance(weight, int | float)
             or isinstance(weight, bool)
             or not math.isfinite(weight)
-            or weight <= 0
+            or not 0 < weight <= MAX_WEIGHT
         ):
             raise MarkerSetError(
-                source, f"{field}.weight", f"{weight!r} not accepted: expected a number > 0"
+                source,
+                f"{field}.weight",
+                f"{weight!r} not accepted: expected a number > 0 and <= {MAX_WEIGHT:g}",
             )
         landmark = entry.get("landmark", "")
         if not isinstance(landmark, str):
@@ -431,6 +436,21 @@ def select_markers(
             f"{shown}",
         )
     return xyz[:, [index[m] for m in marker_set.names], :]
+
+
+def frames_without_markers(
+    marker_set: MarkerSet, names: Sequence[str], xyz: npt.ArrayLike, source: str = "markers"
+) -> list[tuple[int, int]]:
+    """(first, last) frame (from 0) of each run of frames with none of the set's markers.
+
+    Raises:
+        MarkerSetError: A marker of the set is not in the recording.
+    """
+    measured = select_markers(marker_set, names, np.asarray(xyz, dtype=float), source)
+    empty = ~np.isfinite(measured).all(axis=2).any(axis=1)
+    edges = np.diff(np.concatenate(([0], empty.astype(np.int8), [0])))
+    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
+    return list(zip(starts.tolist(), ends.tolist(), strict=True))
 
 
 def solve_ik(

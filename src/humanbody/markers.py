@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
+from humanbody.constants import MAX_GAP_LIMIT_S
 from humanbody.exceptions import InputFileError, MarkerError
 
 #: Length units a marker file may state: how many make a metre (dividing rounds once).
@@ -21,6 +22,9 @@ UNITS = {"mm": 1000.0, "cm": 100.0, "m": 1.0}
 #: Relative tolerance on a TRC time step against 1 / DataRate (times are printed rounded).
 TIME_STEP_RTOL = 1e-3
 DEFAULT_MAX_GAP_S = 0.1
+#: Largest marker coordinate accepted [m]: a lab is smaller than a kilometre (a value beyond
+#: is a unit or export mistake, and its square overflows the fit).
+MAX_COORDINATE_M = 1000.0
 
 
 @dataclass(frozen=True)
@@ -72,8 +76,13 @@ def read_markers(
     """
     path = Path(path)
     src = str(path)
-    if not (isinstance(max_gap_s, int | float) and math.isfinite(max_gap_s) and max_gap_s >= 0):
-        raise MarkerError(src, "max_gap_s", f"{max_gap_s!r} not accepted: expected >= 0 s")
+    ok = isinstance(max_gap_s, int | float) and not isinstance(max_gap_s, bool)
+    if not (ok and math.isfinite(max_gap_s) and 0 <= max_gap_s <= MAX_GAP_LIMIT_S):
+        raise MarkerError(
+            src,
+            "max_gap_s",
+            f"{max_gap_s!r} not accepted: expected a number in [0, {MAX_GAP_LIMIT_S:g}] s",
+        )
     if not path.is_file():
         raise InputFileError(src, "no such file")
     suffix = path.suffix.lower()
@@ -83,8 +92,30 @@ def read_markers(
         names, t, xyz, rate = _read_c3d(path, src)
     else:
         raise InputFileError(src, f"marker file type {suffix or '(none)'!r}: expected .trc or .c3d")
+    _check_coordinates(src, names, t, xyz)
     xyz, filled = _fill_gaps(src, names, t, xyz, rate, max_gap_s, allow_gaps)
     return MarkerData(tuple(names), t, xyz, rate, src, filled)
+
+
+def _check_coordinates(
+    src: str, names: list[str], t: npt.NDArray[np.float64], xyz: npt.NDArray[np.float64]
+) -> None:
+    """Every recorded coordinate is finite and within ``MAX_COORDINATE_M`` (NaN: missing).
+
+    Raises:
+        MarkerError: Naming the marker, the frame and the value.
+    """
+    with np.errstate(invalid="ignore"):
+        bad = ~np.isnan(xyz) & ~(np.abs(xyz) <= MAX_COORDINATE_M)
+    if bad.any():
+        k, m, axis = (int(i) for i in np.argwhere(bad)[0])
+        raise MarkerError(
+            src,
+            names[m],
+            f"{'xyz'[axis]} = {xyz[k, m, axis]:g} m at frame {k + 1} (t = {t[k]:.6g} s) not "
+            f"accepted: expected a finite coordinate in [-{MAX_COORDINATE_M:g}, "
+            f"{MAX_COORDINATE_M:g}] m",
+        )
 
 
 def _rate(src: str, field: str, value: object) -> float:
@@ -238,7 +269,8 @@ def _fill_gaps(
     out = xyz.copy()
     filled: dict[str, int] = {}
     n = len(t)
-    limit = math.floor(max_gap_s * rate + 1e-9)  # most missing frames a gap may have
+    # most missing frames a gap may have (no more than the recording's: no overflow)
+    limit = min(n, math.floor(min(max_gap_s * rate, n) + 1e-9))
     for m, name in enumerate(names):
         missing = ~np.isfinite(xyz[:, m, :]).all(axis=1)
         out[missing, m, :] = np.nan
