@@ -382,6 +382,9 @@ def _platform_load(path: Path, src: str, number: int, body: str, name: str) -> L
         c3d = ezc3d.c3d(str(path), extract_forceplat_data=True)
     except (RuntimeError, ValueError, OSError) as e:
         raise InputFileError(label, f"cannot read as C3D with force platforms ({e})") from e
+    from humanbody.markers import check_c3d_size
+
+    check_c3d_size(path, label, c3d["parameters"]["POINT"])  # ezc3d reads a truncated file
     platforms = c3d["data"]["platform"]
     if not 1 <= number <= len(platforms):
         raise LoadError(

@@ -225,6 +225,7 @@ def _read_c3d(
     except Exception as e:  # ezc3d raises RuntimeError, IOError, ... for a bad file
         raise InputFileError(src, f"cannot read as C3D ({e})") from e
     point = c["parameters"]["POINT"]
+    check_c3d_size(path, src, point)
     if "RATE" not in point or len(point["RATE"]["value"]) == 0:
         raise MarkerError(src, "POINT:RATE", "missing")
     rate = _rate(src, "POINT:RATE", point["RATE"]["value"][0])
@@ -246,6 +247,51 @@ def _read_c3d(
     first = int(c["header"]["points"]["first_frame"])
     t = (first + np.arange(xyz.shape[0])) / rate
     return names, t, xyz, rate
+
+
+#: C3D processor types (byte 4 of the parameter section) whose integers are big-endian.
+_C3D_BIG_ENDIAN = (86,)  # MIPS; 84 Intel and 85 DEC are little-endian
+
+
+def check_c3d_size(path: Path, src: str, point: dict) -> None:
+    """Refuse a C3D shorter than its header says (ezc3d reads a truncated file as a shorter
+    recording, without a word).
+
+    The header (C3D User Guide, "The header section") gives the first and last frame (words 4,
+    5), the 3D points (word 2) and analog samples (word 3) per frame, and the block where the
+    data start (word 9); each point is 4 values and each value 4 bytes (a float, POINT:SCALE
+    < 0) or 2 (an integer). A last frame of 65535 (a saturated header; the true count is in
+    the parameters) is not checked.
+
+    Raises:
+        MarkerError: The file is shorter than the data the header describes.
+    """
+    import struct
+
+    with path.open("rb") as fh:
+        head = fh.read(512)
+        if len(head) < 512:
+            raise MarkerError(src, "file size", f"{len(head)} bytes: shorter than a C3D header")
+        fh.seek(max(head[0] - 1, 0) * 512 + 3)
+        processor = fh.read(1)
+    order = ">" if processor and processor[0] in _C3D_BIG_ENDIAN else "<"
+    words = struct.unpack(f"{order}12H", head[:24])
+    points, analogs, first, last, start = words[1], words[2], words[3], words[4], words[8]
+    if last == 0xFFFF or last < first or start < 1:
+        return
+    scale = point.get("SCALE", {}).get("value", [-1.0])
+    size = 4 if len(scale) == 0 or float(scale[0]) < 0 else 2
+    frames = last - first + 1
+    expected = (start - 1) * 512 + frames * (4 * points + analogs) * size
+    actual = path.stat().st_size
+    if actual < expected:
+        raise MarkerError(
+            src,
+            "file size",
+            f"{actual:,} bytes, expected at least {expected:,}: the header gives {frames} frames "
+            f"of {points} points and {analogs} analog samples from block {start} (the file is "
+            "truncated)",
+        )
 
 
 def _runs(missing: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
