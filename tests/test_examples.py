@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 import humanbody as hb
+from tests.test_kinematics import EXPECTED_PLANES
 
 matplotlib.use("Agg")
 
@@ -123,16 +124,8 @@ def check_compute_leg_fk(res: dict, out: Path, printed: str) -> None:
 
 
 #: The plane of each thesis case according to the matrices (docs/thesis-deviations.md, item
-#: "Planes of the 2- and 4-DoF arm cases": the arm's text has its two planes swapped, the
-#: leg's agrees): the coordinate of ``thesis_0`` that stays constant.
-CASE_PLANES = {
-    ("arm", 2): "x0z0",
-    ("arm", 4): "x0y0",
-    ("arm", 6): "spatial",
-    ("leg", 2): "x0y0",
-    ("leg", 4): "x0z0",
-    ("leg", 6): "spatial",
-}
+#: "Planes of the 2- and 4-DoF arm cases"): the coordinate of ``thesis_0`` that stays constant.
+CASE_PLANES = EXPECTED_PLANES
 CONSTANT_AXIS = {"y0z0": 0, "x0z0": 1, "x0y0": 2}
 
 
