@@ -73,3 +73,23 @@ def test_overwritten_output_survives_ctrl_c(tmp_path):
     ]
     assert {p.name: p.read_bytes() for p in previous.iterdir()} == before
     assert [p.name for p in tmp_path.iterdir()] == ["sf"]
+
+
+@pytest.mark.parametrize(
+    ("args", "name"),
+    [
+        (["reproduce", "-o", "rep"], "rep"),
+        (["population", "--n", "20000", "--no-report", "-o", "pop.parquet"], "pop.parquet"),
+    ],
+    ids=["reproduce", "population"],
+)
+def test_sigterm_mid_run_leaves_nothing(tmp_path, args, name):
+    """The run's temporary folder (and, for population, the Dask cluster's processes) gone."""
+    proc = _start(args, tmp_path)
+    status, err = _interrupt_mid_run(proc, tmp_path, name, signal.SIGTERM)
+    assert status == 128 + signal.SIGTERM, err
+    assert err.strip().splitlines()[-1] == (
+        f"humanbody {args[0]}: interrupted (SIGTERM); no partial output was left"
+    )
+    assert "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []
