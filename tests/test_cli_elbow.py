@@ -170,7 +170,7 @@ def test_motion_beyond_capacity_writes_the_geometry(tmp_path):
             "--co-contraction TRIlong=0.05: TRIlong given twice",
         ),
         (["--model", "degroote"], "--model applies to --muscles biceps_brevis"),
-        (["--reserve", "0"], "reserve=0.0 not accepted: expected in (0, 1000] N m"),
+        (["--reserve", "0"], "reserve=0.0 not accepted: expected in [0.001, 1000] N m"),
         (["--reserve", "nan"], "reserve=nan"),
     ],
 )

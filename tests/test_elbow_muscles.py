@@ -186,6 +186,7 @@ def test_left_side_refused():
 # --- static optimisation ------------------------------------------------------------------------
 from humanbody.exceptions import MuscleCapacityExceeded  # noqa: E402
 from humanbody.muscle.elbow import (  # noqa: E402
+    MIN_RESERVE_NM,
     analyse_elbow,
     compliant_fibre,
     elbow_geometry,
@@ -338,8 +339,15 @@ def test_reserve_matches_slsqp(thesis_with_reserve):
         np.testing.assert_allclose(res.torque_reserve[k], sol.x[7], atol=1e-5)
 
 
+def test_smallest_reserve_still_closes_the_torque():
+    """At the edge of the accepted range the torque balance holds (1e-100 broke it)."""
+    res = analyse_elbow(DEFAULT_SUBJECT, end_deg=160.0, reserve=MIN_RESERVE_NM)
+    total = res.torque_muscles + res.torque_reserve
+    assert np.abs(total - res.torque_id).max() <= 1e-9 * np.abs(res.torque_id).max()
+
+
 def test_bad_reserve_refused():
-    for bad in (0.0, -1.0, float("nan"), float("inf"), 1e4):
+    for bad in (0.0, -1.0, float("nan"), float("inf"), 1e4, 1e-100, MIN_RESERVE_NM / 2):
         with pytest.raises(InvalidMeasurement, match="reserve"):
             analyse_elbow(DEFAULT_SUBJECT, reserve=bad)
 

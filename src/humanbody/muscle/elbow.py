@@ -46,6 +46,11 @@ Array = npt.NDArray[np.float64]
 TENDONS = ("rigid", "compliant")
 #: Largest optimal torque of a reserve actuator [N m] (``--reserve``).
 MAX_RESERVE_NM = 1000.0
+#: Smallest one [N m]: the reserve's activation is its torque over R, and the closed form's
+#: torque balance is lost when it dwarfs the muscles' (R = 1e-100 N m: muscles plus reserve
+#: 46 N m off the ID torque on the thesis's motion; 1e-6 N m: 1.4e-14 N m). 1e-3 N m leaves
+#: three decades of margin and is far below the 1-100 N m of OpenSim's reserve actuators.
+MIN_RESERVE_NM = 1e-3
 FLEXORS = ("BIClong", "BICshort", "BRA", "BRD")
 EXTENSORS = ("TRIlong", "TRIlat", "TRImed")
 
@@ -468,8 +473,12 @@ def check_sharing(
     """The fixed activations (NaN = free), after checking the force-sharing options."""
     if tendon not in TENDONS:
         raise InvalidMeasurement("tendon", tendon, accepted=" or ".join(TENDONS))
-    if reserve is not None and not (np.isfinite(reserve) and 0 < reserve <= MAX_RESERVE_NM):
-        raise InvalidMeasurement("reserve", reserve, accepted=f"in (0, {MAX_RESERVE_NM:g}] N m")
+    if reserve is not None and not (
+        np.isfinite(reserve) and MIN_RESERVE_NM <= reserve <= MAX_RESERVE_NM
+    ):
+        raise InvalidMeasurement(
+            "reserve", reserve, accepted=f"in [{MIN_RESERVE_NM:g}, {MAX_RESERVE_NM:g}] N m"
+        )
     fixed = np.full(len(ELBOW_MUSCLES), np.nan)
     for name, value in (co_contraction or {}).items():
         if name not in ELBOW_MUSCLES:
