@@ -294,8 +294,70 @@ def _platform_arg(text: str) -> tuple[int, str]:
     return n, body.strip()
 
 
+def _lab_axes_arg(text: str) -> object:
+    from humanbody.lab_axes import parse_lab_axes
+
+    try:
+        return parse_lab_axes(text)
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
+
+
+def _add_lab_axes_arg(p: argparse.ArgumentParser, what: str) -> None:
+    p.add_argument(
+        "--lab-axes",
+        type=_lab_axes_arg,
+        metavar="X,Y,Z|opensim",
+        help=f"our world's x, y, z (z up) as signed lab axes; {what} are re-expressed, e.g. "
+        "x,-z,y (= opensim) for a y-up lab with x forward (default x,y,z: the lab is our world)",
+    )
+
+
+def _loads_in_world(args: argparse.Namespace, robot: object, loads: object) -> object:
+    """Loads with their bodies mapped through --coordinate-map's [bodies] (loads on bodies the
+    model lacks left out, with one line) and the lab's quantities in our world (--lab-axes)."""
+    from humanbody.dynamics import body_names
+    from humanbody.lab_axes import loads_to_world
+    from humanbody.opensim_loads import map_load_bodies
+
+    bodies, map_name = None, None
+    if args.coordinate_map is not None:
+        from humanbody.trajectory import load_coordinate_map
+
+        cmap = load_coordinate_map(args.coordinate_map)
+        bodies, map_name = cmap.bodies, cmap.name
+    loads = map_load_bodies(
+        loads,  # type: ignore[arg-type]
+        body_names(robot),  # type: ignore[arg-type]
+        robot.joint_names,  # type: ignore[attr-defined]
+        bodies,
+        map_name,
+    )
+    if args.lab_axes is not None:
+        loads = loads_to_world(loads, args.lab_axes)
+    return loads
+
+
+def _loads_cutoff(args: argparse.Namespace, loads: object) -> float | None:
+    """--cutoff, else an OpenSim ExternalLoads file's cutoff for the load kinematics (said)."""
+    hz = getattr(loads, "kinematics_cutoff_hz", None)
+    if args.cutoff is not None or hz is None:
+        return args.cutoff  # type: ignore[no-any-return]
+    import warnings
+
+    from humanbody.warnings import ExternalLoadsWarning
+
+    warnings.warn(
+        f"{args.loads}: angles low-pass filtered at {hz:g} Hz, the file's "
+        "lowpass_cutoff_frequency_for_load_kinematics (--cutoff overrides it)",
+        ExternalLoadsWarning,
+        stacklevel=2,
+    )
+    return float(hz)
+
+
 def _id_loads(args: argparse.Namespace, robot: object) -> object:
-    """The external loads of ``id`` (None without --loads), their bodies checked."""
+    """The external loads of ``id`` (None without --loads), their bodies mapped and checked."""
     from humanbody.dynamics import body_names
     from humanbody.loads import read_loads
 
@@ -303,6 +365,8 @@ def _id_loads(args: argparse.Namespace, robot: object) -> object:
     if args.loads is None:
         if pairs:
             raise UsageError("--platform-body applies to --loads FILE.c3d only")
+        if args.lab_axes is not None:
+            raise UsageError("--lab-axes applies to --loads only (the angles are the model's)")
         return None
     platforms: dict[int, str] = {}
     for number, body in pairs:
@@ -310,7 +374,8 @@ def _id_loads(args: argparse.Namespace, robot: object) -> object:
             raise UsageError(f"--platform-body {number}=...: platform {number} given twice")
         platforms[number] = body
     loads = read_loads(args.loads, platform_bodies=platforms or None)
-    loads.check_bodies(body_names(robot))  # type: ignore[arg-type]
+    loads = _loads_in_world(args, robot, loads)
+    loads.check_bodies(body_names(robot))  # type: ignore[attr-defined]
     return loads
 
 
@@ -384,7 +449,7 @@ def cmd_id(args: argparse.Namespace) -> int:
     traj = _read_angles(args, robot)
     loads = _id_loads(args, robot)
     next(stages)
-    motion = motion_from_trajectory(traj, cutoff_hz=args.cutoff)
+    motion = motion_from_trajectory(traj, cutoff_hz=_loads_cutoff(args, loads))
     next(stages)
     q = robot.configuration(motion.q, motion.joints)
     fext = None if loads is None else external_forces(robot, q, loads, motion.t)  # type: ignore[arg-type]
@@ -463,6 +528,10 @@ def cmd_ik(args: argparse.Namespace) -> int:
         if args.max_gap is None
         else read_markers(args.markers, max_gap_s=args.max_gap)
     )
+    if args.lab_axes is not None:
+        from humanbody.lab_axes import markers_to_world
+
+        data = markers_to_world(data, args.lab_axes)
     result = solve_ik(
         robot,
         marker_set,
@@ -1105,10 +1174,12 @@ def _parser() -> argparse.ArgumentParser:
     i.add_argument(
         "--loads",
         type=Path,
-        metavar="FILE.(toml|c3d)",
+        metavar="FILE.(toml|xml|c3d)",
         help="external forces and moments on named bodies (docs/loads.md): a TOML "
-        "description or a C3D file with force platforms",
+        "description, an OpenSim ExternalLoads .xml (its bodies through --coordinate-map) "
+        "or a C3D file with force platforms",
     )
+    _add_lab_axes_arg(i, "the loads' forces, points and moments given in ground")
     i.add_argument(
         "--platform-body",
         type=_platform_arg,
@@ -1160,6 +1231,7 @@ def _parser() -> argparse.ArgumentParser:
         metavar="S",
         help="longest gap of a marker filled by spline [s] (default: the marker reader's)",
     )
+    _add_lab_axes_arg(ik, "the markers")
     ik.add_argument(
         "-o",
         "--output",
@@ -1611,9 +1683,22 @@ def _signals_interrupt() -> Iterator[None]:
             signal.signal(getattr(signal, n), handler)
 
 
+def _glue_lab_axes(argv: Sequence[str] | None) -> list[str]:
+    """``--lab-axes -y,x,z`` as ``--lab-axes=-y,x,z``: argparse would take the value, which
+    starts with a minus, for an option."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    out: list[str] = []
+    for a in args:
+        if out and out[-1] == "--lab-axes" and a.startswith("-") and "," in a:
+            out[-1] = f"--lab-axes={a}"
+        else:
+            out.append(a)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status (2 for bad input, 128 + N on signal N)."""
-    args = _parser().parse_args(argv)
+    args = _parser().parse_args(_glue_lab_axes(argv))
     warnings.formatwarning = _one_line_warning
     try:
         with _signals_interrupt():

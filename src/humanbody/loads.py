@@ -69,6 +69,9 @@ class Load:
         force: (N, 3) force acting on the body [N] ((1, 3) when constant).
         point: (N, 3) point of application [m].
         torque: (N, 3) free torque acting on the body [N m].
+        interpolation: ``"linear"``, or ``"spline"``: a natural cubic spline through the
+            samples, as OpenSim's ExternalForce interpolates (its GCVSpline of degree 3; linear
+            with fewer than 4 samples), for loads read from an ExternalLoads ``.xml``.
     """
 
     name: str
@@ -79,6 +82,7 @@ class Load:
     force: Array
     point: Array
     torque: Array
+    interpolation: str = "linear"
 
     def __post_init__(self) -> None:
         for arr in (self.t, self.force, self.point, self.torque):
@@ -86,7 +90,8 @@ class Load:
                 arr.setflags(write=False)
 
     def at(self, t: Array, source: str = "") -> tuple[Array, Array, Array]:
-        """(force, point, torque), each (len(t), 3), linearly interpolated at times ``t``.
+        """(force, point, torque), each (len(t), 3), interpolated at times ``t``
+        (linearly, or by ``interpolation``).
 
         Raises:
             LoadError: A time outside the load's data.
@@ -106,6 +111,10 @@ class Load:
             )
 
         def interp(x: Array) -> Array:
+            if self.interpolation == "spline" and len(self.t) >= 4:  # type: ignore[arg-type]
+                from scipy.interpolate import CubicSpline
+
+                return CubicSpline(self.t, x, axis=0, bc_type="natural")(t)  # type: ignore[no-any-return]
             return np.column_stack([np.interp(t, self.t, x[:, c]) for c in range(3)])  # type: ignore[arg-type]
 
         return interp(self.force), interp(self.point), interp(self.torque)
@@ -118,10 +127,13 @@ class ExternalLoads:
     Attributes:
         loads: One entry per load.
         source: Where they were read from.
+        kinematics_cutoff_hz: An OpenSim ExternalLoads file's
+            ``lowpass_cutoff_frequency_for_load_kinematics`` [Hz]; None if not given or <= 0.
     """
 
     loads: tuple[Load, ...]
     source: str
+    kinematics_cutoff_hz: float | None = None
 
     @property
     def bodies(self) -> tuple[str, ...]:
@@ -157,7 +169,8 @@ def read_loads(
     """Read external loads from a TOML description or a C3D file with force platforms.
 
     Args:
-        path: ``.toml`` (see the module docstring and ``docs/loads.md``) or ``.c3d``.
+        path: ``.toml`` (see the module docstring and ``docs/loads.md``), an OpenSim
+            ExternalLoads ``.xml`` (``humanbody.opensim_loads``) or ``.c3d``.
         platform_bodies: For a C3D: platform number (1-based) -> body it acts on; platforms
             not named are ignored.
 
@@ -178,10 +191,14 @@ def read_loads(
             for number, body in sorted(platform_bodies.items())
         )
         return ExternalLoads(loads, src)
-    if suffix != ".toml":
-        raise LoadError(src, "file type", f"{path.suffix or 'none'}: expected .toml or .c3d")
+    if suffix not in (".toml", ".xml"):
+        raise LoadError(src, "file type", f"{path.suffix or 'none'}: expected .toml, .xml or .c3d")
     if platform_bodies:
         raise LoadError(src, "platform bodies", "apply to a C3D file only")
+    if suffix == ".xml":  # OpenSim's ExternalLoads (humanbody.opensim_loads)
+        from humanbody.opensim_loads import read_external_loads_xml
+
+        return read_external_loads_xml(path)
     try:
         doc = tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError) as e:

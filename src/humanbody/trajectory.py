@@ -82,11 +82,13 @@ class CoordinateMap:
         name: ``opensim``, ``opensim-gait2392`` or the TOML file's path.
         entries: Name -> joint, sign, offset.
         unmodelled: Names known to the map that no joint of ours represents (ignored).
+        bodies: The other tool's body names -> our links (``[bodies]``), for external loads.
     """
 
     name: str
     entries: dict[str, MapEntry] = field(default_factory=dict)
     unmodelled: frozenset[str] = frozenset()
+    bodies: dict[str, str] = field(default_factory=dict)
 
 
 #: Shipped maps: name -> (data file, variant).
@@ -96,7 +98,8 @@ SHIPPED_MAPS = {"opensim": ("opensim", None), "opensim-gait2392": ("opensim", "g
 def load_coordinate_map(spec: str | Path) -> CoordinateMap:
     """A shipped map (``opensim``: Rajagopal 2016 and arm26 names; ``opensim-gait2392``) or a
     TOML file: ``[coordinates.NAME]`` with ``joint``, optional ``sign`` (+1 or -1, default +1)
-    and ``offset_deg`` (default 0), and an optional ``unmodelled`` list of names to ignore.
+    and ``offset_deg`` (default 0), an optional ``unmodelled`` list of names to ignore, and
+    an optional ``[bodies]`` table (the other tool's body -> our link, for external loads).
 
     Raises:
         InputFileError: An unknown map name, a missing file, or a malformed entry.
@@ -149,7 +152,10 @@ def load_coordinate_map(spec: str | Path) -> CoordinateMap:
     unmodelled = meta.get("unmodelled", [])
     if not isinstance(unmodelled, list) or not all(isinstance(u, str) for u in unmodelled):
         raise InputFileError(src, "unmodelled: expected a list of names")
-    return CoordinateMap(text, entries, frozenset(unmodelled))
+    bodies = meta.get("bodies", {})
+    if not isinstance(bodies, dict) or not all(isinstance(v, str) and v for v in bodies.values()):
+        raise InputFileError(src, 'bodies: expected a table NAME = "our link"')
+    return CoordinateMap(text, entries, frozenset(unmodelled), dict(bodies))
 
 
 # --------------------------------------------------------------------------- reading

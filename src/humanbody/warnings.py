@@ -23,3 +23,8 @@ class InputColumnsWarning(HumanbodyWarning):
 class ExportWarning(HumanbodyWarning):
     """An exported model lacks something humanbody could not find in its URDF (springs,
     muscles of a URDF without a ``<humanbody>`` element)."""
+
+
+class ExternalLoadsWarning(HumanbodyWarning):
+    """External loads were read with an assumption or in part: loads left out (disabled, or on
+    bodies the model lacks), or the angles filtered at the loads file's cutoff."""
