@@ -259,3 +259,43 @@ def test_bad_cutoff_and_opensim_bodies_without_a_map(tmp_path):
         result, "no body 'calcn_r' in the model (an OpenSim body needs --coordinate-map"
     )
     assert not out.exists()
+
+
+def test_a_toml_on_the_same_mot_gives_the_same_loads_at_the_samples(tmp_path):
+    """The TOML route (format 1) on the trial's .mot, with the xml's bodies and identifiers:
+    the same forces, points and torques at the samples, re-expressed by --lab-axes alike; its
+    OpenSim body names map through --coordinate-map's [bodies] too."""
+    from humanbody.lab_axes import loads_to_world, parse_lab_axes
+    from humanbody.loads import read_loads
+    from humanbody.opensim_loads import map_load_bodies
+
+    toml = tmp_path / "grf.toml"
+    toml.write_text(
+        f'datafile = "{MOT}"\n'
+        + "".join(
+            f'[loads.{side}]\napplied_to_body = "calcn_{side[0]}"\n'
+            'point_expressed_in_body = "ground"\n'
+            f'force_identifier = "{pre}ground_force_v"\npoint_identifier = "{pre}ground_force_p"\n'
+            f'torque_identifier = "{pre}ground_torque_"\n'
+            for side, pre in (("right", ""), ("left", "1_"))
+        )
+    )
+    axes = parse_lab_axes("opensim")
+    a, b = (loads_to_world(read_loads(p), axes) for p in (toml, XML))
+    for la, lb in zip(a.loads, b.loads, strict=True):
+        assert (la.name, la.body, la.interpolation, lb.interpolation) == (
+            lb.name,
+            lb.body,
+            "linear",
+            "spline",
+        )
+        for what in ("t", "force", "point", "torque"):
+            assert np.array_equal(getattr(la, what), getattr(lb, what)), what
+        for x, y in zip(la.at(la.t), lb.at(lb.t), strict=True):  # the spline goes through them
+            np.testing.assert_allclose(x, y, rtol=0, atol=1e-12)
+    from humanbody.warnings import ExternalLoadsWarning
+
+    table = {"calcn_r": "foot_r", "calcn_l": "foot_l"}
+    with pytest.warns(ExternalLoadsWarning, match=r"left \(calcn_l -> foot_l\)"):
+        mapped = map_load_bodies(a, ("root", "foot"), ("knee_flexion_r",), table, "m")
+    assert [(ld.name, ld.body) for ld in mapped.loads] == [("right", "foot")]
