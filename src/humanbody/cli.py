@@ -390,14 +390,33 @@ def _normalising_mass(args: argparse.Namespace, robot: object) -> float | None:
         if args.mass is not None:
             raise UsageError("--mass applies to --per-kg only")
         return None
+    from humanbody.subject import MASS_RANGE_KG
+
+    lo, hi = MASS_RANGE_KG
+    accepted = f"expected a body mass in [{lo:g}, {hi:g}] kg"
     if args.mass is not None:
-        if not (math.isfinite(args.mass) and args.mass > 0):
-            raise UsageError(f"--mass {args.mass:g}: expected a body mass > 0 kg")
+        if not (math.isfinite(args.mass) and lo <= args.mass <= hi):
+            raise UsageError(f"--mass {args.mass:g}: {accepted}")
         return float(args.mass)
     given = robot.metadata.provenance.get("mass_kg")  # type: ignore[attr-defined]
     if given is not None:
-        return float(given)
-    return float(pin.computeTotalMass(robot.model))  # type: ignore[attr-defined]
+        try:
+            mass = float(given)
+        except ValueError:
+            mass = math.nan
+        if not (math.isfinite(mass) and lo <= mass <= hi):
+            raise UsageError(
+                f"--per-kg: {args.urdf}: <provenance key=\"mass_kg\"> is {given!r}, not "
+                f"accepted: {accepted}; give --mass KG"
+            )
+        return mass
+    total = float(pin.computeTotalMass(robot.model))  # type: ignore[attr-defined]
+    if not (math.isfinite(total) and total > 0):
+        raise UsageError(
+            f"--per-kg: {args.urdf}: the model's total mass is {total:g} kg, not accepted: "
+            "expected > 0 kg; give --mass KG"
+        )
+    return total
 
 
 #: The options _add_angles_args adds besides --angles, with their values when not given.
@@ -494,7 +513,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
     import math
 
     from humanbody.files import check_output_file
-    from humanbody.ik import marker_set_path, read_marker_set, solve_ik
+    from humanbody.ik import frames_without_markers, marker_set_path, read_marker_set, solve_ik
     from humanbody.model import load_model
     from humanbody.reports.angles import FORMATS, marker_errors_path, write_angles
 
@@ -504,12 +523,14 @@ def cmd_ik(args: argparse.Namespace) -> int:
             f"-o {args.output}: unknown format {suffix or '(no suffix)'}; accepted: "
             + ", ".join(FORMATS)
         )
-    inputs = [p for p in (args.urdf, args.markers, args.marker_set) if p is not None]
+    inputs = _inputs(args)
     check_output_file(args.output, flag="-o", inputs=inputs)
     if suffix == ".mot":
         check_output_file(marker_errors_path(args.output), flag="-o", inputs=inputs)
-    if args.max_gap is not None and not (math.isfinite(args.max_gap) and args.max_gap >= 0):
-        raise UsageError(f"--max-gap {args.max_gap:g}: expected a finite number >= 0 s")
+    limit = defaults.MAX_GAP_LIMIT_S
+    gap = args.max_gap
+    if gap is not None and not (math.isfinite(gap) and 0 <= gap <= limit):
+        raise UsageError(f"--max-gap {args.max_gap:g}: expected a number in [0, {limit:g}] s")
     robot = load_model(args.urdf)
     path = args.marker_set
     if path is None:
@@ -532,6 +553,17 @@ def cmd_ik(args: argparse.Namespace) -> int:
         from humanbody.lab_axes import markers_to_world
 
         data = markers_to_world(data, args.lab_axes)
+    # A frame without any marker of the set would be a row of NaN angles, which fk, id and
+    # OpenSim refuse: refused here, naming the frames (trim the recording, or fill its gaps).
+    empty = frames_without_markers(marker_set, data.names, data.xyz, str(args.markers))
+    if empty:
+        (a, b), more = empty[0], sum(y - x + 1 for x, y in empty[1:])
+        raise UsageError(
+            f"--markers {args.markers}: frames {a + 1}-{b + 1} (t = {data.t[a]:.6g}-"
+            f"{data.t[b]:.6g} s){f' and {more} more' if more else ''} have none of the marker "
+            f"set's {len(marker_set.markers)} markers; expected at least one in every frame "
+            "(trim the recording)"
+        )
     result = solve_ik(
         robot,
         marker_set,
@@ -542,8 +574,6 @@ def cmd_ik(args: argparse.Namespace) -> int:
         source=str(args.markers),
     )
     fitted = result.markers_used > 0
-    if not fitted.any():
-        raise UsageError(f"--markers {args.markers}: no frame has any marker of the marker set")
     written = write_angles(result, args.output)
     k = int(np.nanargmax(result.max_error))
     print(
@@ -739,6 +769,10 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
     co: dict[str, float] = {}
     for item in args.co_contraction or ():
         name, sep, value = item.partition("=")
+        if sep and name in co:  # the last would silently win
+            raise UsageError(
+                f"--co-contraction {item}: {name} given twice; expected each muscle at most once"
+            )
         try:
             co[name] = float(value)
         except ValueError:
@@ -750,6 +784,7 @@ def _cmd_muscle_elbow(args: argparse.Namespace) -> int:
     subject = Subject(args.height, args.mass, Sex(args.sex), name="subject")
     chain = build_elbow(subject, table=args.table)
     if args.angles is not None:
+        _builtin_motion_options_with_angles(args)
         traj = _read_angles(args, load_model(chain))
         if ELBOW not in traj.joints:
             raise UsageError(f"--angles {args.angles}: no column {ELBOW} (the elbow angle)")
@@ -820,6 +855,19 @@ def _reserve_summary(res) -> str:
     )
 
 
+#: ``muscle``'s built-in motion options and their defaults (ignored by --angles: refused).
+_MUSCLE_MOTION = {"start_deg": 0.0, "end_deg": 160.0, "duration": 1.0, "rate": 1000.0}
+
+
+def _builtin_motion_options_with_angles(args: argparse.Namespace) -> None:
+    """Refuse, by name, a built-in motion option given with --angles (it would be ignored)."""
+    for flag, default in _MUSCLE_MOTION.items():
+        if getattr(args, flag) != default:
+            raise UsageError(
+                f"--{flag.replace('_', '-')} applies to the built-in motion, not to --angles"
+            )
+
+
 def cmd_muscle(args: argparse.Namespace) -> int:
     if args.muscles == "elbow":
         return _cmd_muscle_elbow(args)
@@ -842,7 +890,7 @@ def cmd_muscle(args: argparse.Namespace) -> int:
         options = FemOptions(forearm_weight=args.forearm_weight, hand_load=args.hand_load)
         fem_results = sweep(build_arm3(subject, table=args.table), options=options, progress=_tty())
         args.fmax = max(r.forces["short"] for r in fem_results)
-    builtin = {"start_deg": 0.0, "end_deg": 160.0, "duration": 1.0, "rate": 1000.0}
+    builtin = _MUSCLE_MOTION
     motion = None
     if args.angles is not None:
         from humanbody.builders import build_arm3
@@ -850,9 +898,7 @@ def cmd_muscle(args: argparse.Namespace) -> int:
         from humanbody.motion import motion_from_trajectory
         from humanbody.muscle.biceps import ELBOW
 
-        for flag, default in builtin.items():
-            if getattr(args, flag) != default:
-                raise UsageError(f"--{flag.replace('_', '-')} applies to the built-in motion")
+        _builtin_motion_options_with_angles(args)
         robot = load_model(build_arm3(subject, table=args.table))
         traj = _read_angles(args, robot)
         if ELBOW not in traj.joints:
@@ -1103,7 +1149,7 @@ def _parser() -> argparse.ArgumentParser:
         help="hang the model on a free root joint (root_joint) instead of fixing it to the world",
     )
     b.add_argument("--name", default="subject", help="subject label written into the model")
-    b.add_argument("-o", "--output", type=Path, metavar="FILE.urdf", help="default: stdout")
+    b.add_argument("-o", "--output", type=_file_output, metavar="FILE.urdf", help="default: stdout")
     b.set_defaults(func=cmd_build)
 
     x = sub.add_parser(
@@ -1113,7 +1159,7 @@ def _parser() -> argparse.ArgumentParser:
     x.add_argument(
         "--format", required=True, metavar="FORMAT", help="mjcf (MuJoCo) or osim (OpenSim 4)"
     )
-    x.add_argument("-o", "--output", type=Path, metavar="FILE", help="default: stdout")
+    x.add_argument("-o", "--output", type=_file_output, metavar="FILE", help="default: stdout")
     x.set_defaults(func=cmd_export)
 
     f = sub.add_parser("fk", help="frame positions along a joint-angle trajectory")
@@ -1131,7 +1177,7 @@ def _parser() -> argparse.ArgumentParser:
         metavar="FRAME",
         help="express every position in this frame, e.g. thesis_0 (default: the world)",
     )
-    f.add_argument("-o", "--output", type=Path, metavar="OUT.csv", help="default: stdout")
+    f.add_argument("-o", "--output", type=_file_output, metavar="OUT.csv", help="default: stdout")
     f.set_defaults(func=cmd_fk)
 
     v = sub.add_parser("verify", help="run every cross-check and print the table")
@@ -1197,7 +1243,7 @@ def _parser() -> argparse.ArgumentParser:
     i.add_argument(
         "-o",
         "--output",
-        type=Path,
+        type=_file_output,
         metavar="OUT.(csv|sto)",
         help="default: CSV on stdout; .sto: OpenSim's inverse-dynamics format",
     )
@@ -1235,7 +1281,7 @@ def _parser() -> argparse.ArgumentParser:
     ik.add_argument(
         "-o",
         "--output",
-        type=Path,
+        type=_file_output,
         required=True,
         metavar="ANGLES.csv|ANGLES.mot",
         help="angles CSV [rad] with marker errors, or an OpenSim .mot [deg] (with "
@@ -1445,7 +1491,7 @@ def _parser() -> argparse.ArgumentParser:
     _add_angles_args(vw, required=False, motion=False)
     vw.add_argument(
         "--html",
-        type=Path,
+        type=_file_output,
         metavar="FILE.html",
         help="write a self-contained page of the scene and animation and exit",
     )
@@ -1538,11 +1584,44 @@ FILE_OUTPUTS = {
 }
 #: Commands whose output is a folder (written into a fresh folder that is swapped in at the end).
 FOLDER_OUTPUTS = frozenset({"cases", "spine-forces", "surrogate", "muscle", "fem", "reproduce"})
-_INPUTS = ("urdf", "angles", "cohort", "loads", "markers", "marker_set", "distribution")
+#: The options that name a file a command reads (--coordinate-map only when it is a FILE.toml).
+_INPUTS = (
+    "urdf",
+    "angles",
+    "coordinate_map",
+    "cohort",
+    "loads",
+    "markers",
+    "marker_set",
+    "distribution",
+)
 
 
 def _inputs(args: argparse.Namespace) -> list[Path]:
-    return [Path(v) for a in _INPUTS if (v := getattr(args, a, None)) is not None]
+    """Every file the command will read: those its options name, and those named inside them
+    (the data files of a loads TOML, the meshes of a URDF). No output may be one of them, by
+    path or inode; ``_run`` checks that before any work."""
+    from humanbody.files import urdf_mesh_files
+    from humanbody.loads import loads_data_files
+
+    given = {a: Path(v) for a in _INPUTS if (v := getattr(args, a, None)) is not None}
+    if "coordinate_map" in given and given["coordinate_map"].suffix.lower() != ".toml":
+        del given["coordinate_map"]  # a shipped map's name (opensim, ...), not a file
+    inputs = list(given.values())
+    if "loads" in given:
+        inputs += loads_data_files(given["loads"])
+    if "urdf" in given:
+        inputs += urdf_mesh_files(given["urdf"], getattr(args, "package_dir", None) or ())
+    return inputs
+
+
+def _file_output(text: str) -> Path:
+    """An argparse type for an output that is one file: a name ending in a slash is refused."""
+    import os
+
+    if text.endswith(tuple({"/", os.sep, os.altsep or "/"})) or Path(text).name in ("", "..", "."):
+        raise argparse.ArgumentTypeError(f"{text}: names a folder; give a file name")
+    return Path(text)
 
 
 def _shown(args: argparse.Namespace, text: str) -> str:
@@ -1596,7 +1675,8 @@ def _check_bounds(args: argparse.Namespace) -> None:
             raise UsageError(
                 f"--start-deg/--stop-deg/--step-deg give more than {MAX_FEM_ANGLES:,} angles"
             )
-    if args.command == "surrogate" and not SEED_RANGE[0] <= args.seed <= SEED_RANGE[1]:
+    seeded = args.command in ("surrogate", "population")
+    if seeded and not SEED_RANGE[0] <= args.seed <= SEED_RANGE[1]:
         raise UsageError(f"--seed {args.seed}: expected an integer in [0, {SEED_RANGE[1]}]")
 
 
