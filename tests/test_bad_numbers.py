@@ -70,22 +70,29 @@ def test_ik_max_gap_beyond_its_range_is_refused(tmp_path, spine_markers):
     assert not out.exists()
 
 
-def test_ik_refuses_frames_without_any_marker(tmp_path, spine_markers):
-    """Every marker missing in the first frames: refused naming them (NaN angles written and
-    called a fit before); a recording with each frame marked is fitted."""
+def test_ik_trims_leading_frames_without_markers_and_refuses_interior_ones(tmp_path, spine_markers):
+    """Every marker missing in the first frames: those frames are left out with one line
+    naming them (refused before, and NaN angles called a fit before that); every marker
+    missing inside the recording, longer than --max-gap, is refused naming marker and frames."""
     names, xyz = spine_markers
     gap = xyz.copy()
     gap[:2] = np.nan
     trc = _trc(tmp_path / "lead.trc", gap, names)
     out = tmp_path / "a.mot"
-    result = run_main(["ik", SPINE, "--markers", trc, "-o", out])
-    assert_bad_input(result, "frames 1-2 (t = 0-0.01 s) have none of the marker set's")
-    assert not out.exists() and not (tmp_path / "a_marker_errors.sto").exists()
-    some = xyz.copy()
-    some[:2, 1:] = np.nan  # one marker left in each frame: fitted
-    status, _, err = run_main(["ik", SPINE, "--markers", _trc(tmp_path / "one.trc", some, names),
-                               "-o", tmp_path / "b.csv"])  # fmt: skip
+    status, stdout, err = run_main(["ik", SPINE, "--markers", trc, "-o", out])
     assert status == 0, err
+    assert err.splitlines() == [
+        f"humanbody: warning: {trc}: left out frames 1-2 (t = 0-0.01 s), where {names[0]} (and "
+        f"{len(names) - 1} more used markers) is missing; kept frames 3-5 (t = 0.02-0.04 s)"
+    ]
+    assert "ik: 3 of 3 frames fitted" in stdout
+    assert "nRows=3" in out.read_text()
+    inner = xyz.copy()
+    inner[2] = np.nan
+    trc = _trc(tmp_path / "inner.trc", inner, names)
+    result = run_main(["ik", SPINE, "--markers", trc, "--max-gap", "0", "-o", tmp_path / "b.csv"])
+    assert_bad_input(result, f"{names[0]}: missing for 1 frames (0.01 s, frames 3-3")
+    assert not (tmp_path / "b.csv").exists()
 
 
 @pytest.mark.parametrize("weight", ["1e300", "1e7", "inf"])

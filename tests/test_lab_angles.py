@@ -293,7 +293,7 @@ def test_unmapped_coordinate_skipped_on_request(tmp_path):
 def test_out_of_range_after_a_missing_indegrees_says_why(tmp_path):
     """Degrees read as radians (no inDegrees) land outside the limits: the error says why."""
     path = tmp_path / "deg.mot"
-    path.write_text("endheader\ntime\thip_flexion_r\n0\t30\n")
+    path.write_text("version=1\nendheader\ntime\thip_flexion_r\n0\t30\n")
     result = run_main(["fk", _urdf(tmp_path), "--angles", path, "--coordinate-map", "opensim"])
     assert_bad_input(result, "no inDegrees")
 

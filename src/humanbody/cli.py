@@ -479,21 +479,26 @@ def cmd_ik(args: argparse.Namespace) -> int:
     marker_set = read_marker_set(path, robot)
     from humanbody.markers import read_markers  # the one coupling to the marker readers
 
+    # Only the set's markers are judged; the frames before the first and after the last in
+    # which all of them are recorded are left out (one warning line says which).
+    used = marker_set.names
     data = (
-        read_markers(args.markers)
+        read_markers(args.markers, used=used)
         if args.max_gap is None
-        else read_markers(args.markers, max_gap_s=args.max_gap)
+        else read_markers(args.markers, max_gap_s=args.max_gap, used=used)
     )
     # A frame without any marker of the set would be a row of NaN angles, which fk, id and
-    # OpenSim refuse: refused here, naming the frames (trim the recording, or fill its gaps).
+    # OpenSim refuse: refused here, naming the frames. After the trimming, such frames can only
+    # lie inside the recording (a gap that read_markers did not fill).
     empty = frames_without_markers(marker_set, data.names, data.xyz, str(args.markers))
     if empty:
         (a, b), more = empty[0], sum(y - x + 1 for x, y in empty[1:])
+        first = getattr(data, "first_frame", 0)
         raise UsageError(
-            f"--markers {args.markers}: frames {a + 1}-{b + 1} (t = {data.t[a]:.6g}-"
-            f"{data.t[b]:.6g} s){f' and {more} more' if more else ''} have none of the marker "
-            f"set's {len(marker_set.markers)} markers; expected at least one in every frame "
-            "(trim the recording)"
+            f"--markers {args.markers}: frames {first + a + 1}-{first + b + 1} (t = "
+            f"{data.t[a]:.6g}-{data.t[b]:.6g} s){f' and {more} more' if more else ''} have none "
+            f"of the marker set's {len(marker_set.markers)} markers; expected at least one in "
+            "every frame (fill the gap: --max-gap)"
         )
     result = solve_ik(
         robot,

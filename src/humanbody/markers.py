@@ -1,13 +1,17 @@
 """Marker trajectories from motion capture: TRC (OpenSim's marker format) and C3D (via ezc3d).
 
 ``read_markers`` returns every marker in metres in the lab frame of the file, at a uniform frame
-rate, with gaps up to ``max_gap_s`` filled by a cubic spline through the marker's recorded
-samples (``docs/lab-data.md``).
+rate (a TRC's printed times checked against its DataRate to their precision), with gaps up to
+``max_gap_s`` filled by a cubic spline through the marker's recorded samples: every marker's,
+or with ``used=`` only those markers', the leading and trailing frames where one of them is
+missing left out (``docs/lab-data.md``).
 """
 
 from __future__ import annotations
 
 import math
+import warnings
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -16,11 +20,11 @@ import numpy.typing as npt
 
 from humanbody.constants import MAX_GAP_LIMIT_S
 from humanbody.exceptions import InputFileError, MarkerError
+from humanbody.sampling import uniform_grid
+from humanbody.warnings import TrimmedFramesWarning
 
 #: Length units a marker file may state: how many make a metre (dividing rounds once).
 UNITS = {"mm": 1000.0, "cm": 100.0, "m": 1.0}
-#: Relative tolerance on a TRC time step against 1 / DataRate (times are printed rounded).
-TIME_STEP_RTOL = 1e-3
 DEFAULT_MAX_GAP_S = 0.1
 #: Largest marker coordinate accepted [m]: a lab is smaller than a kilometre (a value beyond
 #: is a unit or export mistake, and its square overflows the fit).
@@ -38,6 +42,10 @@ class MarkerData:
         rate: Frame rate [Hz].
         source: The file read.
         filled: Frames filled by the spline, per marker (every marker listed).
+        first_frame: The file's frame (from 0) that row 0 of ``t`` and ``xyz`` is: leading
+            frames trimmed (``read_markers(used=...)``) are not counted.
+        trimmed: The runs of the file's frames left out, (first, last, marker) from 0: where
+            ``marker`` (the first used marker missing there) is missing; empty when none.
     """
 
     names: tuple[str, ...]
@@ -46,6 +54,8 @@ class MarkerData:
     rate: float
     source: str
     filled: dict[str, int]
+    first_frame: int = 0
+    trimmed: tuple[tuple[int, int, str], ...] = ()
 
     def __post_init__(self) -> None:
         self.t.setflags(write=False)
@@ -53,7 +63,11 @@ class MarkerData:
 
 
 def read_markers(
-    path: str | Path, *, max_gap_s: float = DEFAULT_MAX_GAP_S, allow_gaps: bool = False
+    path: str | Path,
+    *,
+    max_gap_s: float = DEFAULT_MAX_GAP_S,
+    allow_gaps: bool = False,
+    used: Sequence[str] | None = None,
 ) -> MarkerData:
     """Read a ``.trc`` or ``.c3d`` marker file, in metres, gaps up to ``max_gap_s`` filled.
 
@@ -63,16 +77,26 @@ def read_markers(
     knot) through the marker's recorded samples. Gaps at the start or end are never
     extrapolated: they stay NaN if no longer than ``max_gap_s``.
 
+    A TRC's times are checked against its DataRate to the precision they are printed with
+    (``humanbody.sampling.uniform_grid``); the rate then defines the times.
+
+    With ``used`` (the markers a fit uses, e.g. a marker set's), only those markers' gaps are
+    judged and filled (the others are kept as recorded, NaN where missing), and the leading and
+    trailing frames where one of them is missing are left out, with a ``TrimmedFramesWarning``
+    saying which frames and which marker.
+
     Args:
         path: The marker file.
         max_gap_s: Longest gap to fill [s], >= 0.
         allow_gaps: Leave longer gaps NaN instead of refusing the file.
+        used: The markers whose gaps matter; None: every marker, and no frame left out.
 
     Raises:
         InputFileError: The file is missing, unreadable or of another format.
         MarkerError: Unknown units, a zero, negative or non-uniform frame rate, a count that
-            disagrees with the data, or (unless ``allow_gaps``) a gap longer than
-            ``max_gap_s``.
+            disagrees with the data, (unless ``allow_gaps``) a gap longer than ``max_gap_s``,
+            or a used marker that the file lacks, that is missing in every frame, or that is
+            never recorded together with another one.
     """
     path = Path(path)
     src = str(path)
@@ -93,8 +117,96 @@ def read_markers(
     else:
         raise InputFileError(src, f"marker file type {suffix or '(none)'!r}: expected .trc or .c3d")
     _check_coordinates(src, names, t, xyz)
-    xyz, filled = _fill_gaps(src, names, t, xyz, rate, max_gap_s, allow_gaps)
-    return MarkerData(tuple(names), t, xyz, rate, src, filled)
+    if used is None:
+        xyz, filled = _fill_gaps(src, names, t, xyz, rate, max_gap_s, allow_gaps)
+        return MarkerData(tuple(names), t, xyz, rate, src, filled)
+    judged = _used(src, names, used)
+    first, last, trimmed = _trim(src, names, t, xyz, judged)
+    said = "; ".join(_describe(names, t, xyz, run, judged) for run in trimmed)
+    kept = f"kept frames {first + 1}-{last + 1} (t = {t[first]:.6g}-{t[last]:.6g} s)"
+    t, xyz = t[first : last + 1], xyz[first : last + 1]
+    xyz, filled = _fill_gaps(src, names, t, xyz, rate, max_gap_s, allow_gaps, judged, first)
+    if trimmed:  # said once the file is accepted: a refusal stays one line
+        warnings.warn(f"{src}: left out {said}; {kept}", TrimmedFramesWarning, stacklevel=2)
+    runs = tuple((a, b, names[m]) for a, b, m in trimmed)
+    return MarkerData(tuple(names), t, xyz, rate, src, filled, first, runs)
+
+
+def _used(src: str, names: list[str], used: Sequence[str]) -> list[int]:
+    """The columns of the used markers, in their order; refuses one that the file lacks."""
+    index = {n: i for i, n in enumerate(names)}
+    lacking = [u for u in used if u not in index]
+    if lacking:
+        shown = ", ".join(names[:12]) + (" ..." if len(names) > 12 else "")
+        more = f" (and {len(lacking) - 1} more)" if len(lacking) > 1 else ""
+        raise MarkerError(
+            src,
+            f"marker {lacking[0]!r}",
+            f"used by the fit but not in the file{more}; the file has: {shown}",
+        )
+    return [index[u] for u in dict.fromkeys(used)]
+
+
+def _trim(
+    src: str,
+    names: list[str],
+    t: npt.NDArray[np.float64],
+    xyz: npt.NDArray[np.float64],
+    judged: list[int],
+) -> tuple[int, int, list[tuple[int, int, int]]]:
+    """The first and last frame in which every used marker is present, and the runs of frames
+    before and after them, (first, last, the column of a used marker missing there).
+
+    Raises:
+        MarkerError: A used marker missing in every frame, or no frame with all of them.
+    """
+    n = len(t)
+    present = np.isfinite(xyz[:, judged, :]).all(axis=2)  # (N, used)
+    never = [names[m] for c, m in enumerate(judged) if not present[:, c].any()]
+    if never:
+        more = f" (and {len(never) - 1} more: {', '.join(never[1:6])})" if len(never) > 1 else ""
+        raise MarkerError(
+            src,
+            never[0],
+            f"missing in every frame (all {n}){more}, and the fit uses it: expected a marker "
+            "recorded in at least one frame (or a marker set without it)",
+        )
+    starts = present.argmax(axis=0)
+    ends = n - 1 - present[::-1].argmax(axis=0)
+    first, last = int(starts.max()), int(ends.min())
+    late, early = judged[int(starts.argmax())], judged[int(ends.argmin())]
+    if first > last:
+        raise MarkerError(
+            src,
+            names[late],
+            f"first recorded at frame {first + 1} (t = {t[first]:.6g} s), after {names[early]}"
+            f" was last recorded (frame {last + 1}, t = {t[last]:.6g} s): expected a frame with "
+            "every marker the fit uses",
+        )
+    runs = []
+    if first > 0:
+        runs.append((0, first - 1, late))
+    if last < n - 1:
+        runs.append((last + 1, n - 1, early))
+    return first, last, runs
+
+
+def _describe(
+    names: list[str],
+    t: npt.NDArray[np.float64],
+    xyz: npt.NDArray[np.float64],
+    run: tuple[int, int, int],
+    judged: list[int],
+) -> str:
+    """``frames A-B (t = ...), where M (and K more used markers) is missing``: K counted at
+    the frame beside the kept ones."""
+    a, b, m = run
+    edge = b if a == 0 else a
+    others = sum(1 for j in judged if j != m and not np.isfinite(xyz[edge, j, :]).all())
+    more = f" (and {others} more used markers)" if others else ""
+    return (
+        f"frames {a + 1}-{b + 1} (t = {t[a]:.6g}-{t[b]:.6g} s), where {names[m]}{more} is missing"
+    )
 
 
 def _check_coordinates(
@@ -196,18 +308,19 @@ def _read_trc(
     if not np.isfinite(t).all():
         k = int(np.argmax(~np.isfinite(t)))
         raise MarkerError(src, f"Time (row {rows[k][0]})", "missing or not a finite number")
-    steps = np.diff(t)
-    bad = np.abs(steps - 1.0 / rate) > TIME_STEP_RTOL / rate
-    if bad.any():
-        k = int(np.argmax(bad))
+    texts = [text.split("\t")[1] if "\t" in text else "" for _, text in rows]
+    grid = uniform_grid(t, texts, rate)
+    if grid.t is None:
+        k = grid.bad or 1
         raise MarkerError(
             src,
-            f"Time (row {rows[k + 1][0]})",
-            f"step {steps[k]:.6g} s: not uniform at DataRate {rate:g} Hz "
-            f"(1/DataRate = {1 / rate:.6g} s)",
+            f"Time (row {rows[k][0]})",
+            f"{t[k]:.6g} s is {t[k] - t[k - 1]:.6g} s after the row before: not uniform at "
+            f"DataRate {rate:g} Hz (1/DataRate = {1 / rate:.6g} s; the times, printed to "
+            f"+-{grid.tolerance:.2g} s, must lie within that of t0 + i/DataRate)",
         )
     xyz = data[:, 2:].reshape(len(rows), len(names), 3) / scale
-    t = t[0] + np.arange(len(rows)) / rate  # the printed times, rounded, are only checked
+    t = grid.t  # the printed times, rounded, are only checked: DataRate defines the time
     return names, t, xyz, rate
 
 
@@ -309,7 +422,11 @@ def _fill_gaps(
     rate: float,
     max_gap_s: float,
     allow_gaps: bool,
+    judged: list[int] | None = None,
+    first: int = 0,
 ) -> tuple[npt.NDArray[np.float64], dict[str, int]]:
+    """Fill the judged markers' gaps (every marker's when None); the others stay as read.
+    ``first``: the file's frame (from 0) of row 0, for the messages."""
     from scipy.interpolate import CubicSpline
 
     out = xyz.copy()
@@ -317,11 +434,12 @@ def _fill_gaps(
     n = len(t)
     # most missing frames a gap may have (no more than the recording's: no overflow)
     limit = min(n, math.floor(min(max_gap_s * rate, n) + 1e-9))
+    chosen = set(range(len(names)) if judged is None else judged)
     for m, name in enumerate(names):
         missing = ~np.isfinite(xyz[:, m, :]).all(axis=1)
         out[missing, m, :] = np.nan
         filled[name] = 0
-        if not missing.any():
+        if not missing.any() or m not in chosen:
             continue
         runs = _runs(missing)
         long = [(a, b) for a, b in runs if b - a + 1 > limit]
@@ -331,8 +449,9 @@ def _fill_gaps(
             raise MarkerError(
                 src,
                 name,
-                f"missing for {b - a + 1} frames ({(b - a + 1) / rate:.4g} s, frames {a + 1}-"
-                f"{b + 1}, t = {t[a]:.6g}-{t[b]:.6g} s){more}, longer than the gap limit "
+                f"missing for {b - a + 1} frames ({(b - a + 1) / rate:.4g} s, frames "
+                f"{first + a + 1}-{first + b + 1}, t = {t[a]:.6g}-{t[b]:.6g} s){more}, longer "
+                "than the gap limit "
                 f"{max_gap_s:g} s",
             )
         inner = [(a, b) for a, b in runs if b - a + 1 <= limit and a > 0 and b < n - 1]

@@ -126,7 +126,16 @@ def lowpass(
         TrajectoryError: Uneven sampling, too few samples, or a cutoff at or above Nyquist.
     """
     if not is_uniform(t):
-        raise TrajectoryError("filter", "t", "low-pass filtering needs evenly spaced samples")
+        steps = np.diff(t)
+        median = float(np.median(steps))
+        k = int(np.argmax(np.abs(steps - median)))
+        raise TrajectoryError(
+            "filter",
+            f"t (sample {k + 2}, t = {float(t[k + 1]):.6g} s)",
+            f"step {steps[k]:.6g} s against the median step {median:.6g} s: low-pass "
+            "filtering needs evenly spaced samples (an OpenSim file's times are taken as "
+            "even where they agree with one rate to their printed precision)",
+        )
     fs = 1.0 / float(np.mean(np.diff(t)))
     if not 0 < cutoff_hz < fs / 2:
         raise TrajectoryError(

@@ -34,6 +34,7 @@ import numpy.typing as npt
 
 from humanbody.exceptions import InputFileError, TrajectoryError
 from humanbody.model import RobotModel
+from humanbody.sampling import uniform_grid
 from humanbody.warnings import InputColumnsWarning
 
 
@@ -240,6 +241,7 @@ class _Table:
     line: Callable[[int], int]  # file line of data row k
     time_scale: float | None  # s per unit of the time column; None: --time-unit decides
     in_degrees: bool | None  # what the file states; None: it does not say
+    old_format: bool = False  # an OpenSim file without a version line (SIMM's, pre-4.0)
 
 
 def _detect(path: Path) -> str:
@@ -299,9 +301,10 @@ def _plan(
 ) -> _Plan:
     """Check a header and say what each column gives; refuse unknown and repeated columns."""
     seen: set[str] = set()
+    twice: set[str] = set()
     for name in header:
         if name in seen:
-            raise TrajectoryError(src, name, "column appears twice")
+            twice.add(name)
         seen.add(name)
     if fmt == "opensim":
         times = [i for i, h in enumerate(header) if h.lower() == "time"]
@@ -335,10 +338,16 @@ def _plan(
                     raise TrajectoryError(
                         src, name, f"derivative column without its angle column {base}"
                     )
+        if name in twice and entry is not _IGNORED and (entry is not None or not skip_unknown):
+            # a column named twice is refused unless it is ignored (OpenSim's gait trials
+            # name each force plate's columns alike: ground_force_vx twice)
+            raise TrajectoryError(src, name, "column appears twice")
         if entry is None:
-            unknown.append(name)
+            if name not in unknown:
+                unknown.append(name)
         elif entry is _IGNORED:
-            ignored.append(name)
+            if name not in ignored:
+                ignored.append(name)
         else:
             columns.append((i, entry.joint, kind, entry.sign, entry.offset, name))
     if unknown and not skip_unknown:
@@ -395,7 +404,19 @@ def _assemble(
         )
     assumed = ""
     if table.in_degrees is None:
-        if degrees is None and fmt == "opensim":
+        if degrees is None and table.old_format:
+            # OpenSim's Storage reads a file without a version line as an old SIMM motion
+            # file, its angles in degrees ("Old version storage/motion file encountered")
+            assumed = " (read in degrees: an old motion file without inDegrees; --radians if not)"
+            warnings.warn(
+                f"{src}: inDegrees and version missing from the header (an old SIMM/OpenSim "
+                "motion file): angles read in degrees, as OpenSim's Storage reads such a file; "
+                "give --radians if they are radians",
+                InputColumnsWarning,
+                stacklevel=3,
+            )
+            degrees = True
+        elif degrees is None and fmt == "opensim":
             assumed = " (read in radians: the header has no inDegrees; --degrees if they are)"
             warnings.warn(
                 f"{src}: inDegrees missing from the header: angles read in radians, as OpenSim "
@@ -632,8 +653,15 @@ def _read_opensim(path: Path, src: str, plan: Callable[[list[str]], _Plan]) -> _
             values = None
     if values is None:
         values = _scan(src, header, [(i, t.split()) for i, t in data], "time")
+    # Times printed at limited precision (0.0017 at 600 Hz) that agree with one rate to that
+    # precision are the rate's: t0 + i / rate (the low-pass filter needs them even). Times
+    # printed in full (the grid to the last bits) are kept as printed.
+    t = values[:, p.time]
+    grid = uniform_grid(t, [text.split()[p.time] for _, text in data])
+    if grid.t is not None and np.abs(grid.t - t).max() > 1e-12 * max(1.0, np.abs(t).max()):
+        values[:, p.time] = grid.t
     numbers = [i for i, _ in data]
-    return _Table(p, values, numbers.__getitem__, 1.0, in_degrees)
+    return _Table(p, values, numbers.__getitem__, 1.0, in_degrees, "version" not in meta)
 
 
 # ------------------------------------------------------------------------------ Kinovea

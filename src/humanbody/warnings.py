@@ -20,6 +20,11 @@ class InputColumnsWarning(HumanbodyWarning):
     unit the file does not state."""
 
 
+class TrimmedFramesWarning(HumanbodyWarning):
+    """Frames of a recording were left out: the leading and trailing frames in which a marker
+    that the fit uses is missing."""
+
+
 class ExportWarning(HumanbodyWarning):
     """An exported model lacks something humanbody could not find in its URDF (springs,
     muscles of a URDF without a ``<humanbody>`` element)."""
