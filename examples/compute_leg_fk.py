@@ -23,7 +23,8 @@ def main(argv: list[str] | None = None) -> dict[str, float]:
     args.output_dir.mkdir(parents=True, exist_ok=True)
 
     # Describe the subject and build the leg.
-    chain = hb.build_leg(hb.Subject(height=1.80, mass=78.0))  # [m], [kg]
+    # The thesis variant: its 2-DoF hip (the default leg has the 3-DoF hip of a gait lab).
+    chain = hb.build_leg(hb.Subject(height=1.80, mass=78.0), variant="thesis")  # [m], [kg]
     robot = hb.load_model(chain)
 
     # A trajectory: the knee flexes from 0 to 90 degrees (flexion is positive, 0..135) in 1 s.

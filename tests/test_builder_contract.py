@@ -60,7 +60,7 @@ def test_mass_equals_subject_share(kind, table, make):
     assert sum(i.mass for i in model.inertias) == pytest.approx(
         share + n_virtual * VIRTUAL_MASS, abs=MASS_TOL
     )
-    assert n_virtual <= 3
+    assert n_virtual <= 4  # the gait leg: two between its three hip hinges, ankle, toes
 
 
 @pytest.mark.parametrize("kind", BUILDERS)

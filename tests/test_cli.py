@@ -56,7 +56,7 @@ def test_build_as_subprocess_writes_loadable_urdf(tmp_path):
     assert robot.metadata.lengths["foot"] == 0.24
     assert robot.metadata.provenance["sex"] == "female"
     chain = build_leg(Subject(1.8, 80.0, "female", {"femur": 0.45, "foot": 0.24}))
-    q = np.array([[0.1, 0.2, -0.3, 0.1, 0.1, 0.2]])
+    q = np.array([[0.1, 0.2, -0.3, 0.3, 0.1, 0.1, 0.2]])  # hip 3, knee, ankle 2, toe
     np.testing.assert_allclose(
         frame_positions(robot, q, ["effector"])["effector"],
         frame_positions(load_model(chain), q, ["effector"])["effector"],

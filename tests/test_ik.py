@@ -472,10 +472,11 @@ def test_ik_command_writes_a_mot_opensim_reads(tmp_path, fake_markers):
     assert table.getTableMetaDataAsString("inDegrees") == "yes"
     got = table.getMatrix().to_numpy()
     assert np.allclose(np.array(table.getIndependentColumn()), t)
-    assert np.abs(np.radians(got[:, :6]) - angles).max() <= 1e-6
-    assert np.allclose(got[:, 6:9], [b.translation for b in bases], atol=1e-6)
+    n = len(robot.joint_names)
+    assert np.abs(np.radians(got[:, :n]) - angles).max() <= 1e-6
+    assert np.allclose(got[:, n : n + 3], [b.translation for b in bases], atol=1e-6)
     for k, b in enumerate(bases):
-        rot = pin.rpy.rpyToMatrix(*np.radians(got[k, 9:]))
+        rot = pin.rpy.rpyToMatrix(*np.radians(got[k, n + 3 :]))
         assert np.linalg.norm(pin.log3(rot.T @ b.rotation)) <= 1e-6
     errors = osim.TimeSeriesTable(str(tmp_path / "walk_marker_errors.sto"))
     assert list(errors.getColumnLabels()) == [

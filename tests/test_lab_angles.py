@@ -69,7 +69,7 @@ def _gait(n=21):
             0.5 * t,  # pelvis_tx [m]
             20 * np.sin(2 * np.pi * t),  # hip flexion [deg]
             -5 + 3 * t,  # hip adduction: negative = abduction
-            4 * np.cos(t),  # hip rotation (not modelled)
+            4 * np.cos(t),  # hip rotation (the default leg's hip_rotation_r)
             30 + 20 * t,  # knee flexion, Rajagopal 2016: positive
             10 * np.sin(3 * t),  # ankle dorsiflexion
             5 + t,  # the other leg
@@ -80,17 +80,18 @@ def _gait(n=21):
 
 def test_sto_written_by_opensim_drives_the_model_by_name(leg, tmp_path):
     """A Rajagopal-2016-named .sto in degrees, written by STOFileAdapter: each mapped column is
-    OpenSim's value (as OpenSim reads it back) x sign, in radians; pelvis, hip rotation and the
-    left leg are ignored with one warning."""
+    OpenSim's value (as OpenSim reads it back) x sign, in radians; the pelvis and the left leg
+    are ignored with one warning."""
     t, rows = _gait()
     path = _write_sto(tmp_path / "ik.sto", LABELS, t, rows, {"inDegrees": "yes"})
-    with pytest.warns(InputColumnsWarning, match="pelvis_tx, hip_rotation_r, hip_flexion_l"):
+    with pytest.warns(InputColumnsWarning, match="pelvis_tx, hip_flexion_l"):
         traj = read_angles(path, leg, coordinate_map="opensim", allow_out_of_range=True)
     times, cols = _read_back(path)
     np.testing.assert_array_equal(traj.t, times)
     expect = {
         _joint(leg, "hip_flexion"): np.radians(cols["hip_flexion_r"]),
         _joint(leg, "hip_adduction"): np.radians(cols["hip_adduction_r"]),
+        _joint(leg, "hip_rotation"): np.radians(cols["hip_rotation_r"]),
         _joint(leg, "knee_flexion"): np.radians(cols["knee_angle_r"]),
         _joint(leg, "ankle_dorsiflexion"): np.radians(cols["ankle_angle_r"]),
     }

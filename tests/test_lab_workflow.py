@@ -87,7 +87,8 @@ def test_ik_refuses_long_gaps_and_absent_markers_of_a_real_c3d(
     robot = load_model(urdf)
     markers = MarkerModel(robot, read_marker_set(marker_set_path("leg"), robot))
     names = [m.name for m in markers.marker_set.markers]
-    xyz = np.array([markers.positions(markers.configuration(0 * a)) for a in np.zeros((100, 6))])
+    n = len(markers.joints)
+    xyz = np.array([markers.positions(markers.configuration(0 * a)) for a in np.zeros((100, n))])
     if marker_missing:
         keep = [i for i, n in enumerate(names) if n != "RTHI"]
         names, xyz = [names[i] for i in keep], xyz[:, keep]

@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from humanbody.builders import BUILDERS, build_arm3, build_leg
+from humanbody.builders import BUILDERS, build_arm3, build_leg, thesis_options
 from humanbody.dynamics import rnea, root_residuals
 from humanbody.kinematics import frame_poses, frame_positions
 from humanbody.model import load_model
@@ -72,16 +72,16 @@ def test_standing_leg_holds_the_forward_foot(side):
     m_f, d_f = links["foot"].inertial.mass, links["foot"].inertial.com[0]
     m_t = links["toes"].inertial.mass
     expected = G * (m_f * d_f + m_t * chain.length("foot") / 2)
-    z = np.zeros((1, 6))
-    tau = rnea(robot, np.zeros((1, 6)), z, z)[0]
+    z = np.zeros((1, robot.model.nq))
+    tau = rnea(robot, z, z, z)[0]
     names = robot.joint_names
     sfx = "_r" if side == "right" else "_l"
     for j, sign in (("hip_flexion", 1), ("knee_flexion", -1), ("ankle_dorsiflexion", 1)):
         assert tau[names.index(j + sfx)] == pytest.approx(sign * expected, rel=1e-12)
-    for j in ("hip_adduction", "ankle_inversion", "toe_extension"):
+    for j in ("hip_adduction", "hip_rotation", "ankle_inversion", "toe_extension"):
         assert abs(tau[names.index(j + sfx)]) < 1e-12
     np.testing.assert_allclose(_mujoco_inverse(to_string(chain)), tau, atol=1e-12)
-    toe = frame_positions(robot, np.zeros((1, 6)), ["effector", "ankle"])
+    toe = frame_positions(robot, z, ["effector", "ankle"])
     np.testing.assert_allclose(toe["effector"][0] - toe["ankle"][0], [chain.length("foot"), 0, 0])
 
 
@@ -131,7 +131,10 @@ def test_positive_dorsiflexion_lifts_the_toes_and_positive_flexion_moves_forward
         # Knee flexion is positive on both sides (issue 12): it swings the ankle backwards.
         leg = load_model(build_leg(adult_male_50th(), side=side))
         sfx = "_r" if side == "right" else "_l"
-        assert np.degrees(leg.limits(f"knee_flexion{sfx}")) == pytest.approx((0, 135))
+        # The gait leg hyperextends to 10 deg (gait2392's knee_angle); the thesis's does not.
+        assert np.degrees(leg.limits(f"knee_flexion{sfx}")) == pytest.approx((-10, 135))
+        thesis_leg = load_model(build_leg(adult_male_50th(), side=side, variant="thesis"))
+        assert np.degrees(thesis_leg.limits(f"knee_flexion{sfx}")) == pytest.approx((0, 135))
         q = leg.configuration([[math.pi / 2]], (f"knee_flexion{sfx}",))
         at = frame_positions(leg, q, ["ankle", "knee"])
         ankle, knee = at["ankle"][0], at["knee"][0]
@@ -162,8 +165,9 @@ def test_left_is_the_mirror_image_of_right_at_the_same_angles(kind):
 
 @pytest.mark.parametrize(("kind", "mirror"), [("arm", (1, 1, -1)), ("leg", (1, -1, 1))])
 def test_left_model_against_the_mirrored_thesis_product(kind, mirror):
-    """Left effector in its thesis_0 = D H_6^0(theta) D, theta = sign * ours + offset."""
-    chain = BUILDERS[kind](adult_male_50th(), side="left")
+    """Left effector in its thesis_0 = D H_6^0(theta) D, theta = sign * ours + offset (the
+    thesis variant of the leg)."""
+    chain = BUILDERS[kind](adult_male_50th(), side="left", **thesis_options(kind))
     robot = load_model(chain)
     _, corrected, names = thesis.CHAINS[kind]
     lengths = [chain.length(n) for n in names]

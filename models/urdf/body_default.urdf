@@ -15,6 +15,7 @@
     <provenance key="table" value="deLeva1996" />
     <provenance key="table_grade" value="A" />
     <provenance key="table_citation" value="de Leva P. (1996). Adjustments to Zatsiorsky-Seluyanov's segment inertia parameters. Journal of Biomechanics 29(9): 1223-1230." />
+    <provenance key="variant" value="gait" />
     <length name="trunk" value="0.5346496266513497" />
     <length name="neck" value="0.091" />
     <length name="head" value="0.2275" />
@@ -34,11 +35,25 @@
   </humanbody>
   <link name="root" />
   <link name="thesis_0" />
+  <link name="lumbar_extension_link">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0 0 0" />
+      <mass value="1e-05" />
+      <inertia ixx="1e-10" ixy="0.0" ixz="0.0" iyy="1e-10" iyz="0.0" izz="1e-10" />
+    </inertial>
+  </link>
+  <link name="lumbar_bending_link">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0 0 0" />
+      <mass value="1e-05" />
+      <inertia ixx="1e-10" ixy="0.0" ixz="0.0" iyy="1e-10" iyz="0.0" izz="1e-10" />
+    </inertial>
+  </link>
   <link name="trunk">
     <inertial>
       <origin xyz="0.0 0.0 0.29480580413555424" rpy="0 0 0" />
-      <mass value="32.594879999999996" />
-      <inertia ixx="1.2893588395819124" ixy="0.0" ixz="0.0" iyy="1.1218812038618515" iyz="0.0" izz="0.33990273316848585" />
+      <mass value="32.59484" />
+      <inertia ixx="1.2893572572980205" ixy="0.0" ixz="0.0" iyy="1.1218798271042703" iyz="0.0" izz="0.339902316044406" />
     </inertial>
     <visual name="trunk_visual_0">
       <origin xyz="0.0 0.0 0.26732481332567487" rpy="0.0 0.0 0.0" />
@@ -231,7 +246,14 @@
   <link name="forearm_com_r" />
   <link name="hand_com_r" />
   <link name="thesis_0_leg_r" />
-  <link name="hip_link_r">
+  <link name="hip_flexion_link_r">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0 0 0" />
+      <mass value="1e-05" />
+      <inertia ixx="1e-10" ixy="0.0" ixz="0.0" iyy="1e-10" iyz="0.0" izz="1e-10" />
+    </inertial>
+  </link>
+  <link name="hip_adduction_link_r">
     <inertial>
       <origin xyz="0.0 0.0 0.0" rpy="0 0 0" />
       <mass value="1e-05" />
@@ -477,7 +499,14 @@
   <link name="forearm_com_l" />
   <link name="hand_com_l" />
   <link name="thesis_0_leg_l" />
-  <link name="hip_link_l">
+  <link name="hip_flexion_link_l">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0 0 0" />
+      <mass value="1e-05" />
+      <inertia ixx="1e-10" ixy="0.0" ixz="0.0" iyy="1e-10" iyz="0.0" izz="1e-10" />
+    </inertial>
+  </link>
+  <link name="hip_adduction_link_l">
     <inertial>
       <origin xyz="0.0 0.0 0.0" rpy="0 0 0" />
       <mass value="1e-05" />
@@ -606,12 +635,26 @@
     <child link="thesis_0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
   </joint>
-  <joint name="trunk_flexion" type="revolute">
+  <joint name="lumbar_extension" type="revolute">
     <parent link="thesis_0" />
+    <child link="lumbar_extension_link" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 -1.0 0.0" />
+    <limit lower="-1.3962634015954636" upper="0.4363323129985824" effort="1000.0" velocity="20.0" />
+  </joint>
+  <joint name="lumbar_bending" type="revolute">
+    <parent link="lumbar_extension_link" />
+    <child link="lumbar_bending_link" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-0.6108652381980153" upper="0.6108652381980153" effort="1000.0" velocity="20.0" />
+  </joint>
+  <joint name="lumbar_rotation" type="revolute">
+    <parent link="lumbar_bending_link" />
     <child link="trunk" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 1.0 0.0" />
-    <limit lower="-0.4363323129985824" upper="1.3962634015954636" effort="1000.0" velocity="20.0" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-0.7853981633974483" upper="0.7853981633974483" effort="1000.0" velocity="20.0" />
   </joint>
   <joint name="neck_flexion" type="revolute">
     <parent link="trunk" />
@@ -754,26 +797,33 @@
     <child link="thesis_0_leg_r" />
     <origin xyz="0.0 -0.09197999999999999 0.0" rpy="0.0 1.5707963267948966 0.0" />
   </joint>
-  <joint name="hip_adduction_r" type="revolute">
-    <parent link="thesis_0_leg_r" />
-    <child link="hip_link_r" />
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.0 1.0" />
-    <limit lower="-0.7853981633974483" upper="0.5235987755982988" effort="1000.0" velocity="20.0" />
-  </joint>
   <joint name="hip_flexion_r" type="revolute">
-    <parent link="hip_link_r" />
-    <child link="thigh_r" />
+    <parent link="thesis_0_leg_r" />
+    <child link="hip_flexion_link_r" />
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0.0 0.0" />
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-0.5235987755982988" upper="2.0943951023931953" effort="1000.0" velocity="20.0" />
+  </joint>
+  <joint name="hip_adduction_r" type="revolute">
+    <parent link="hip_flexion_link_r" />
+    <child link="hip_adduction_link_r" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-0.7853981633974483" upper="0.5235987755982988" effort="1000.0" velocity="20.0" />
+  </joint>
+  <joint name="hip_rotation_r" type="revolute">
+    <parent link="hip_adduction_link_r" />
+    <child link="thigh_r" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="-1.0 0.0 0.0" />
+    <limit lower="-0.6981317007977318" upper="0.6981317007977318" effort="1000.0" velocity="20.0" />
   </joint>
   <joint name="knee_flexion_r" type="revolute">
     <parent link="thigh_r" />
     <child link="shank_r" />
     <origin xyz="0.4243825387708213 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="0.0 0.0 -1.0" />
-    <limit lower="0.0" upper="2.356194490192345" effort="1000.0" velocity="20.0" />
+    <limit lower="-0.17453292519943295" upper="2.356194490192345" effort="1000.0" velocity="20.0" />
   </joint>
   <joint name="ankle_inversion_r" type="revolute">
     <parent link="shank_r" />
@@ -928,26 +978,33 @@
     <child link="thesis_0_leg_l" />
     <origin xyz="0.0 0.09197999999999999 0.0" rpy="0.0 1.5707963267948966 0.0" />
   </joint>
-  <joint name="hip_adduction_l" type="revolute">
-    <parent link="thesis_0_leg_l" />
-    <child link="hip_link_l" />
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.0 -1.0" />
-    <limit lower="-0.7853981633974483" upper="0.5235987755982988" effort="1000.0" velocity="20.0" />
-  </joint>
   <joint name="hip_flexion_l" type="revolute">
-    <parent link="hip_link_l" />
-    <child link="thigh_l" />
+    <parent link="thesis_0_leg_l" />
+    <child link="hip_flexion_link_l" />
     <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0" />
     <axis xyz="0.0 0.0 -1.0" />
     <limit lower="-0.5235987755982988" upper="2.0943951023931953" effort="1000.0" velocity="20.0" />
+  </joint>
+  <joint name="hip_adduction_l" type="revolute">
+    <parent link="hip_flexion_link_l" />
+    <child link="hip_adduction_link_l" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-0.7853981633974483" upper="0.5235987755982988" effort="1000.0" velocity="20.0" />
+  </joint>
+  <joint name="hip_rotation_l" type="revolute">
+    <parent link="hip_adduction_link_l" />
+    <child link="thigh_l" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-0.6981317007977318" upper="0.6981317007977318" effort="1000.0" velocity="20.0" />
   </joint>
   <joint name="knee_flexion_l" type="revolute">
     <parent link="thigh_l" />
     <child link="shank_l" />
     <origin xyz="0.4243825387708213 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="0.0 0.0 1.0" />
-    <limit lower="0.0" upper="2.356194490192345" effort="1000.0" velocity="20.0" />
+    <limit lower="-0.17453292519943295" upper="2.356194490192345" effort="1000.0" velocity="20.0" />
   </joint>
   <joint name="ankle_inversion_l" type="revolute">
     <parent link="shank_l" />

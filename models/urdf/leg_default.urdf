@@ -15,6 +15,7 @@
     <provenance key="table" value="deLeva1996" />
     <provenance key="table_grade" value="A" />
     <provenance key="table_citation" value="de Leva P. (1996). Adjustments to Zatsiorsky-Seluyanov's segment inertia parameters. Journal of Biomechanics 29(9): 1223-1230." />
+    <provenance key="variant" value="gait" />
     <length name="femur" value="0.4243825387708213" />
     <length name="tibia" value="0.4362435381964388" />
     <length name="foot" value="0.25943423319931075" />
@@ -23,7 +24,14 @@
   </humanbody>
   <link name="root" />
   <link name="thesis_0" />
-  <link name="hip_link">
+  <link name="hip_flexion_link">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0 0 0" />
+      <mass value="1e-05" />
+      <inertia ixx="1e-10" ixy="0.0" ixz="0.0" iyy="1e-10" iyz="0.0" izz="1e-10" />
+    </inertial>
+  </link>
+  <link name="hip_adduction_link">
     <inertial>
       <origin xyz="0.0 0.0 0.0" rpy="0 0 0" />
       <mass value="1e-05" />
@@ -150,26 +158,33 @@
     <child link="thesis_0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
   </joint>
-  <joint name="hip_adduction_r" type="revolute">
-    <parent link="thesis_0" />
-    <child link="hip_link" />
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.0 1.0" />
-    <limit lower="-0.7853981633974483" upper="0.5235987755982988" effort="1000.0" velocity="20.0" />
-  </joint>
   <joint name="hip_flexion_r" type="revolute">
-    <parent link="hip_link" />
-    <child link="thigh" />
+    <parent link="thesis_0" />
+    <child link="hip_flexion_link" />
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0.0 0.0" />
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-0.5235987755982988" upper="2.0943951023931953" effort="1000.0" velocity="20.0" />
+  </joint>
+  <joint name="hip_adduction_r" type="revolute">
+    <parent link="hip_flexion_link" />
+    <child link="hip_adduction_link" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-0.7853981633974483" upper="0.5235987755982988" effort="1000.0" velocity="20.0" />
+  </joint>
+  <joint name="hip_rotation_r" type="revolute">
+    <parent link="hip_adduction_link" />
+    <child link="thigh" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="-1.0 0.0 0.0" />
+    <limit lower="-0.6981317007977318" upper="0.6981317007977318" effort="1000.0" velocity="20.0" />
   </joint>
   <joint name="knee_flexion_r" type="revolute">
     <parent link="thigh" />
     <child link="shank" />
     <origin xyz="0.4243825387708213 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="0.0 0.0 -1.0" />
-    <limit lower="0.0" upper="2.356194490192345" effort="1000.0" velocity="20.0" />
+    <limit lower="-0.17453292519943295" upper="2.356194490192345" effort="1000.0" velocity="20.0" />
   </joint>
   <joint name="ankle_inversion_r" type="revolute">
     <parent link="shank" />

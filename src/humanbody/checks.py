@@ -33,7 +33,7 @@ import pinocchio as pin
 
 from humanbody.anthropometry import load_table, neck_mass_share
 from humanbody.body import VIRTUAL_MASS, Chain
-from humanbody.builders import BUILDERS
+from humanbody.builders import BUILDERS, thesis_options
 from humanbody.builders._common import THESIS_FRAME
 from humanbody.kinematics import frame_poses
 from humanbody.model import RobotModel, load_model
@@ -298,7 +298,7 @@ def fk_vs_thesis(
     _, corrected, names = thesis.CHAINS[kind]
     pos_err = rot_err = 0.0
     for subject, table in subjects:
-        chain = BUILDERS[kind](subject, table=table)
+        chain = BUILDERS[kind](subject, table=table, **thesis_options(kind))
         robot = _robot(chain, perturb)
         lengths = [chain.length(n) for n in names]
         qs = random_configurations(robot, samples, seed)

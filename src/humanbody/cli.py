@@ -165,6 +165,15 @@ def cmd_build(args: argparse.Namespace) -> int:
                 "body has both sides)"
             )
         options["side"] = args.side
+    if args.variant is not None:
+        from humanbody.builders import VARIANT_CHAINS
+
+        if args.chain not in VARIANT_CHAINS:
+            raise UsageError(
+                f"--variant applies to the {' and '.join(VARIANT_CHAINS)} chains (the others are "
+                "the thesis's own)"
+            )
+        options["variant"] = args.variant
     if args.floating_base:
         options["floating_base"] = True
     subject = Subject(args.height, args.mass, Sex(args.sex), lengths, name=args.name)
@@ -1027,6 +1036,14 @@ def _parser() -> argparse.ArgumentParser:
         choices=["right", "left"],
         help="arm, arm3, leg: the side (default right; left is the mirror image); joint names "
         "end in _r or _l; elbow: right only (its muscles' points are a right arm's)",
+    )
+    b.add_argument(
+        "--variant",
+        choices=["gait", "thesis"],
+        help="leg, body: gait (default) has the joints a gait lab measures (3-DoF hip "
+        "hip_flexion, hip_adduction, hip_rotation; knee to 10 deg hyperextension; the body's "
+        "lumbar_extension, lumbar_bending, lumbar_rotation), thesis the thesis's chains as "
+        "printed (2-DoF hip, the spine's trunk_flexion), which its matrices check",
     )
     b.add_argument(
         "--floating-base",

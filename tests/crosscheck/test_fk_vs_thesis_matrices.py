@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from humanbody import BUILDERS, load_model
+from humanbody.builders import thesis_options
 from humanbody.checks import FK_TOL, fk_vs_thesis
 from humanbody.kinematics import frame_poses
 from humanbody.thesis import matrices as thesis
@@ -32,7 +33,7 @@ def test_effector_pose_matches_corrected_thesis_product(kind, table, make):
 @pytest.mark.parametrize("kind", ["arm", "leg"])
 def test_printed_product_differs_from_model(kind):
     """The printed (uncorrected) product does not describe the model: the errors are real."""
-    chain = BUILDERS[kind](ALL[0]())
+    chain = BUILDERS[kind](ALL[0](), **thesis_options(kind))
     robot = load_model(chain)
     printed, _, names = thesis.CHAINS[kind]
     lengths = [chain.length(n) for n in names]

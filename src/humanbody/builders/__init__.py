@@ -9,7 +9,7 @@ from humanbody.builders.arm import build_arm
 from humanbody.builders.arm3 import build_arm3
 from humanbody.builders.body import build_body
 from humanbody.builders.elbow import build_elbow
-from humanbody.builders.leg import build_leg
+from humanbody.builders.leg import DEFAULT_VARIANT, VARIANTS, build_leg
 from humanbody.builders.spine import build_spine
 from humanbody.exceptions import UnknownChain
 from humanbody.subject import Subject
@@ -26,6 +26,18 @@ BUILDERS: dict[str, Builder] = {
     "spine": build_spine,
 }
 
+#: Chains with variants (``variant="gait"``, the default, or ``"thesis"``): the leg and the whole
+#: body, whose default joints are those a gait lab measures.
+VARIANT_CHAINS = ("body", "leg")
+#: Builder options that give the thesis's own chain of each kind (``thesis_options``).
+THESIS_VARIANT = "thesis"
+
+
+def thesis_options(kind: str) -> dict[str, object]:
+    """The options under which ``BUILDERS[kind]`` builds the thesis's chain as printed
+    (corrected): ``variant="thesis"`` for the leg and the body, none for the others."""
+    return {"variant": THESIS_VARIANT} if kind in VARIANT_CHAINS else {}
+
 
 def build(kind: str, subject: Subject, **options: object) -> Chain:
     """Build chain ``kind`` for ``subject``.
@@ -40,6 +52,10 @@ def build(kind: str, subject: Subject, **options: object) -> Chain:
 
 __all__ = [
     "BUILDERS",
+    "DEFAULT_VARIANT",
+    "THESIS_VARIANT",
+    "VARIANTS",
+    "VARIANT_CHAINS",
     "Builder",
     "build",
     "build_arm",
@@ -48,4 +64,5 @@ __all__ = [
     "build_elbow",
     "build_leg",
     "build_spine",
+    "thesis_options",
 ]

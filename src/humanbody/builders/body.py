@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 from types import MappingProxyType
 
 from humanbody.anthropometry import DEFAULT_TABLE, AnthropometricTable
-from humanbody.body import VIRTUAL_MASS, Chain, Inertial
+from humanbody.body import VIRTUAL_MASS, Chain, Inertial, Joint, Link
 from humanbody.builders._common import (
     ROOT,
     THESIS_FRAME,
@@ -19,7 +20,7 @@ from humanbody.builders._common import (
     with_floating_base,
 )
 from humanbody.builders.arm import build_arm
-from humanbody.builders.leg import build_leg
+from humanbody.builders.leg import DEFAULT_VARIANT, build_leg, check_variant
 from humanbody.builders.spine import build_spine
 from humanbody.exceptions import InvalidMeasurement
 from humanbody.subject import Subject
@@ -51,6 +52,18 @@ SHOULDER_LATERAL_FRACTION = 0.103
 #: Lateral malleolus (ankle axis) above the floor as a fraction of stature [DrillisContini1966]_
 #: (0.039 H).
 ANKLE_HEIGHT_FRACTION = 0.039
+#: The gait variant's lumbar joint, as the ``back`` CustomJoint of OpenSim's gait2392 and
+#: Rajagopal 2016 (rotations about the pelvis's z, x, y, body-fixed, in its y-up frame): in our
+#: z-up pelvis frame (x forward, y left, z up) about -y (extension: the trunk backwards), then x
+#: (bending: the trunk to the right) and z (rotation: the trunk's front to the left). Joint,
+#: link it moves, axis, limits [deg] ([AAOS1965]_ thoracolumbar: flexion 80, extension 25,
+#: lateral bending 35, rotation 45), source.
+LUMBAR = (
+    ("lumbar_extension", "lumbar_extension_link", (0.0, -1.0, 0.0), (-80.0, 25.0)),
+    ("lumbar_bending", "lumbar_bending_link", (1.0, 0.0, 0.0), (-35.0, 35.0)),
+    ("lumbar_rotation", "trunk", (0.0, 0.0, 1.0), (-45.0, 45.0)),
+)
+LUMBAR_SOURCE = "AAOS1965 thoracolumbar"
 
 
 def normalised_table(table: AnthropometricTable) -> AnthropometricTable:
@@ -141,8 +154,15 @@ def build_body(
     *,
     table: str | AnthropometricTable = DEFAULT_TABLE,
     floating_base: bool = False,
+    variant: str = DEFAULT_VARIANT,
 ) -> Chain:
     """Build the whole body standing: pelvis at the root, the spine, two arms, two legs.
+
+    ``variant="gait"`` (default): the legs are ``build_leg``'s gait legs (3-DoF hips) and the
+    trunk stands on a 3-DoF lumbar joint (``lumbar_extension``, ``lumbar_bending``,
+    ``lumbar_rotation``: ``LUMBAR``) in place of the spine's ``trunk_flexion``; with
+    ``floating_base`` the pelvis (``root``) moves on the free joint, as OpenSim's pelvis
+    coordinates. ``variant="thesis"``: the thesis's legs and the chapter-2 spine as they are.
 
     The root link is the pelvis at the mid-point of the hip joint centres (de Leva's MIDH, where
     the chapter-2 trunk starts; frame ``pelvis``). On it stand the chapter-2 triple pendulum
@@ -161,7 +181,9 @@ def build_body(
         subject: The subject; lengths of the spine, arm and leg chains override the estimates.
         table: Anthropometric table key or table.
         floating_base: Stand the model on a free joint (``root_joint``) instead of the world.
+        variant: ``"gait"`` or ``"thesis"``.
     """
+    check_variant(variant)
     tab = normalised_table(resolve_table(table))
     spine = build_spine(subject, table=tab)
     h = subject.height
@@ -170,10 +192,12 @@ def build_body(
     shoulder_y = SHOULDER_LATERAL_FRACTION * h
     links = [dataclasses.replace(link) for link in spine.links]
     joints = list(spine.joints)
+    if variant == "gait":
+        links, joints = _lumbar_joint(links, joints)
     offsets: list[tuple[str, float, float]] = []
     lengths = dict(spine.lengths)
     right_arm = build_arm(subject, table=tab)
-    right_leg = build_leg(subject, table=tab)
+    right_leg = build_leg(subject, table=tab, variant=variant)
     legs_length = right_leg.length("femur") + right_leg.length("tibia")
     for side, sign in (("right", -1.0), ("left", 1.0)):
         arm, leg = (
@@ -204,13 +228,43 @@ def build_body(
         joints=tuple(joints),
         effector="effector",
         lengths=tuple(lengths.items()),
-        provenance=provenance(subject, tab, "body"),
+        provenance=(*provenance(subject, tab, "body"), ("variant", variant)),
         springs=spine.springs,
         thesis_offsets=tuple(offsets),
     )
     if floating_base:
         chain = with_floating_base(chain)
     return _trunk_carries_virtual_mass(chain)
+
+
+def _lumbar_joint(links: list[Link], joints: list[Joint]) -> tuple[list[Link], list[Joint]]:
+    """The spine's ``trunk_flexion`` replaced by the three hinges of ``LUMBAR``, at its origin."""
+    (old,) = [j for j in joints if j.name == "trunk_flexion"]
+    at = next(i for i, link in enumerate(links) if link.name == old.child)
+    new_links = [Link(link, Inertial.virtual()) for _, link, _, _ in LUMBAR[:2]]
+    new_joints = []
+    parent = old.parent
+    for name, child, axis, (lo, hi) in LUMBAR:
+        new_joints.append(
+            dataclasses.replace(
+                old,
+                name=name,
+                parent=parent,
+                child=child,
+                rpy=old.rpy if parent == old.parent else (0.0, 0.0, 0.0),
+                xyz=old.xyz if parent == old.parent else (0.0, 0.0, 0.0),
+                axis=axis,
+                lower=math.radians(lo),
+                upper=math.radians(hi),
+                limit_source=LUMBAR_SOURCE,
+            )
+        )
+        parent = child
+    k = joints.index(old)
+    return (
+        [*links[:at], *new_links, *links[at:]],
+        [*joints[:k], *new_joints, *joints[k + 1 :]],
+    )
 
 
 def _trunk_carries_virtual_mass(chain: Chain) -> Chain:

@@ -9,7 +9,7 @@ import numpy as np
 import numpy.typing as npt
 
 from humanbody.anthropometry import DEFAULT_TABLE
-from humanbody.builders import BUILDERS
+from humanbody.builders import BUILDERS, thesis_options
 from humanbody.files import save_figure, write_rows
 from humanbody.kinematics import THESIS_CASES, frame_positions, motion_plane, rise_and_return
 from humanbody.model import load_model
@@ -48,7 +48,7 @@ def thesis_case(
 ) -> CaseResult:
     """Run one case: the active joints rise and return to rest over ten positions."""
     joints = THESIS_CASES[chain][dof]
-    robot = load_model(BUILDERS[chain](subject, table=table))
+    robot = load_model(BUILDERS[chain](subject, table=table, **thesis_options(chain)))
     angles, q = rise_and_return(robot, joints)
     pos = frame_positions(robot, q, ["effector"], relative_to="thesis_0")["effector"]
     return CaseResult(chain, dof, joints, angles, pos)

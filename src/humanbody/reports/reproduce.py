@@ -21,7 +21,7 @@ import numpy as np
 from humanbody._version import __version__
 from humanbody.anthropometry import DEFAULT_TABLE
 from humanbody.body import Chain
-from humanbody.builders import BUILDERS
+from humanbody.builders import BUILDERS, thesis_options
 from humanbody.constants import DEFAULT_SUBJECT
 from humanbody.files import write_text
 from humanbody.subject import Subject
@@ -679,7 +679,7 @@ def reproduce(
         cohort_path=cohort_path,
         illustrative=cohort is None,
         members=members,
-        chains={kind: build(subject) for kind, build in BUILDERS.items()},
+        chains={kind: build(subject, **thesis_options(kind)) for kind, build in BUILDERS.items()},
     )
     sections: dict[str, Section] = {}
     timings: dict[str, float] = {}
