@@ -93,3 +93,26 @@ def test_sigterm_mid_run_leaves_nothing(tmp_path, args, name):
     )
     assert "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_swallowed_stop_signal_still_leaves_no_output(tmp_path):
+    """A library that catches the KeyboardInterrupt (a bare ``except:``) does not make the run
+    swap in its output: the noted signal is checked at every rename."""
+    from humanbody import interrupts
+    from humanbody.files import output_dir, write_text
+
+    previous = tmp_path / "kept.txt"
+    previous.write_text("before\n")
+    try:
+        interrupts.note(signal.SIGTERM)
+        with pytest.raises(interrupts.Interrupted) as raised:
+            write_text(previous, "after\n")
+        assert raised.value.signum == signal.SIGTERM
+        with pytest.raises(interrupts.Interrupted), output_dir(tmp_path / "out") as tmp:
+            (tmp / "result.csv").write_text("t\n0\n")
+    finally:
+        interrupts.clear()
+    assert previous.read_text() == "before\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["kept.txt"]
+    write_text(previous, "after\n")  # once cleared, writes go through
+    assert previous.read_text() == "after\n"

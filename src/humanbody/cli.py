@@ -1746,43 +1746,48 @@ def _summarise(caught: list[warnings.WarningMessage]) -> None:
         print(f"{text}{more}", file=sys.stderr)
 
 
-class Interrupted(KeyboardInterrupt):
-    """SIGINT (Ctrl-C), SIGTERM or SIGHUP, raised where the process is, so that every temporary
-    file and folder of the run is removed on the way out."""
-
-    def __init__(self, signum: int) -> None:
-        self.signum = signum
-        super().__init__(signum)
-
-
 _STOPS = ("SIGINT", "SIGTERM", "SIGHUP")
+_FIRST_SIGNAL_AT = [0.0]
 
 
-def _raise_interrupted(signum: int, _frame: object) -> NoReturn:
-    import signal
+def _raise_interrupted(signum: int, _frame: object) -> None:
+    """Note the signal and raise :class:`~humanbody.interrupts.Interrupted` where the process
+    is; a second signal within a second is the clean-up's to ignore, a later one (the first was
+    swallowed by a library) raises again."""
+    import time
 
-    for n in _STOPS:  # a second signal must not interrupt the clean-up
-        signal.signal(getattr(signal, n), signal.SIG_IGN)
-    raise Interrupted(signum)
+    from humanbody import interrupts
+
+    now = time.monotonic()
+    first = interrupts.pending() is None
+    interrupts.note(signum)
+    if first:
+        _FIRST_SIGNAL_AT[0] = now
+    if first or now - _FIRST_SIGNAL_AT[0] > 1.0:
+        raise interrupts.Interrupted(signum)
 
 
 @contextlib.contextmanager
 def _signals_interrupt() -> Iterator[None]:
-    """SIGINT, SIGTERM and SIGHUP raise :class:`Interrupted` for the command's duration (main
-    thread only: signal handlers cannot be set elsewhere), once: the clean-up that follows is
-    not interrupted by a second signal; the previous handlers come back after."""
+    """SIGINT, SIGTERM and SIGHUP raise :class:`~humanbody.interrupts.Interrupted` for the
+    command's duration (main thread only: signal handlers cannot be set elsewhere) and are
+    noted, so that no output is swapped in after one; the previous handlers come back after."""
     import signal
     import threading
+
+    from humanbody import interrupts
 
     if threading.current_thread() is not threading.main_thread():
         yield
         return
+    interrupts.clear()
     saved = {n: signal.signal(getattr(signal, n), _raise_interrupted) for n in _STOPS}
     try:
         yield
     finally:
         for n, handler in saved.items():
             signal.signal(getattr(signal, n), handler)
+        interrupts.clear()
 
 
 def _glue_lab_axes(argv: Sequence[str] | None) -> list[str]:

@@ -28,6 +28,7 @@ from typing import IO, Any
 import numpy as np
 import numpy.typing as npt
 
+from humanbody import interrupts
 from humanbody.exceptions import HumanbodyError
 
 #: The file a folder written by humanbody carries, so that ``--overwrite`` replaces only those.
@@ -184,6 +185,7 @@ def output_dir(
     try:
         (tmp / MARKER).write_text(f"written by humanbody {command}\n".rstrip() + "\n")
         yield tmp
+        interrupts.check()  # a stop signal that a library swallowed: no output after all
         if path.exists():
             old = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".old", dir=path.parent))
             path.replace(old / path.name)
@@ -248,6 +250,7 @@ def _replacing(
     try:
         with fh:
             yield fh
+        interrupts.check()
         os.replace(tmp, target)
     except BaseException:
         tmp.unlink(missing_ok=True)
@@ -329,6 +332,7 @@ def write_texts(items: Sequence[tuple[str | Path, str]]) -> list[Path]:
 
 def _swap_in(pairs: Sequence[tuple[Path, Path]]) -> None:
     """Rename each temporary over its target, all or (rolled back) none."""
+    interrupts.check()
     done: list[tuple[Path, Path | None]] = []  # (target, its previous file moved aside)
     aside: list[Path] = []  # the private folders holding previous files
     try:
