@@ -213,7 +213,12 @@ def cmd_fk(args: argparse.Namespace) -> int:
     stages = _stages("fk", ("reading the angles", "kinematics", "writing"))
     traj = _read_angles(args, robot)
     next(stages)
-    q = robot.configuration(traj.angles, traj.joints)
+    base = None
+    if traj.base is not None:  # a floating-base model's base_* columns
+        from humanbody.motion import base_motion
+
+        base = base_motion(np.asarray(traj.t), np.asarray(traj.base))[0]
+    q = robot.configuration(traj.angles, traj.joints, base)
     pos = frame_positions(robot, q, frames, relative_to=args.relative_to)
     next(stages)
     text = csv_columns(
@@ -373,8 +378,9 @@ def _angle_options_without_angles(args: argparse.Namespace) -> None:
             raise UsageError(f"--{flag.replace('_', '-')} applies to --angles only")
 
 
-def _read_angles(args: argparse.Namespace, robot: object) -> object:
-    """The trajectory of --angles, read as the command line's options say."""
+def _read_angles(args: argparse.Namespace, robot: object, base: bool | None = None) -> object:
+    """The trajectory of --angles, read as the command line's options say (``base``: read the
+    base-pose columns, see ``read_angles``)."""
     from humanbody.trajectory import read_angles
 
     return read_angles(
@@ -385,11 +391,18 @@ def _read_angles(args: argparse.Namespace, robot: object) -> object:
         time_unit=args.time_unit,
         coordinate_map=args.coordinate_map,
         skip_unknown=args.skip_unknown_columns,
+        base=base,
     )
 
 
 def cmd_id(args: argparse.Namespace) -> int:
-    from humanbody.dynamics import external_forces, generalized_force_columns, rnea
+    from humanbody.dynamics import (
+        external_forces,
+        generalized_force_columns,
+        residual_summary,
+        rnea,
+        with_free_root,
+    )
     from humanbody.files import csv_columns
     from humanbody.model import load_model
     from humanbody.motion import motion_from_trajectory
@@ -400,21 +413,23 @@ def cmd_id(args: argparse.Namespace) -> int:
         raise UsageError(f"-o {args.output}: expected OUT.csv or OUT.sto")
     mass = _normalising_mass(args, robot)
     stages = _stages("id", ("reading the angles", "derivatives", "dynamics", "writing"))
-    traj = _read_angles(args, robot)
+    traj = _read_angles(args, robot, base=True)
+    if traj.base is not None and not robot.floating_base:  # type: ignore[attr-defined]
+        # ik --floating-base's base pose: the model's root moves on a free joint, as in ik.
+        robot = with_free_root(robot)
     loads = _id_loads(args, robot)
     next(stages)
     motion = motion_from_trajectory(traj, cutoff_hz=args.cutoff)
     next(stages)
-    q = robot.configuration(motion.q, motion.joints)
+    q = robot.configuration(motion.q, motion.joints, motion.base_q)
+    v = robot.tangent(motion.v, motion.joints)
+    a = robot.tangent(motion.a, motion.joints)
+    if motion.base_v is not None:
+        v[:, :6], a[:, :6] = motion.base_v, motion.base_a
     fext = None if loads is None else external_forces(robot, q, loads, motion.t)  # type: ignore[arg-type]
-    tau = rnea(
-        robot,
-        q,
-        robot.tangent(motion.v, motion.joints),
-        robot.tangent(motion.a, motion.joints),
-        gravity=args.gravity,
-        fext=fext,
-    )
+    tau = rnea(robot, q, v, a, gravity=args.gravity, fext=fext)
+    if robot.floating_base:
+        print(f"id: {residual_summary(robot, q, tau, args.gravity)}", file=sys.stderr)
     if mass is not None:
         tau = tau / mass
     names, cols = generalized_force_columns(robot, q, tau)

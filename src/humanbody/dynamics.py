@@ -10,7 +10,7 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from humanbody.constants import DEFAULT_GRAVITY
-from humanbody.exceptions import NonFiniteResult
+from humanbody.exceptions import LoadError, NonFiniteResult
 from humanbody.loads import GROUND, ExternalLoads
 from humanbody.model import RobotModel
 
@@ -88,6 +88,23 @@ def body_names(robot: RobotModel) -> tuple[str, ...]:
     return tuple(f.name for f in robot.model.frames if f.type == pin.FrameType.BODY)
 
 
+#: A load's point may lie at most this far from the nearest link origin of the subtree of the
+#: body it acts on [m], in every frame where its force is at least ``FAR_POINT_MIN_FORCE_N``.
+FAR_POINT_M = 0.5
+#: Frames where a load's force is smaller than this [N] are not judged: a force plate's centre
+#: of pressure is undefined without load (swing), and moves anywhere there.
+FAR_POINT_MIN_FORCE_N = 10.0
+
+
+def with_free_root(robot: RobotModel) -> RobotModel:
+    """``robot`` on a free flyer (Pinocchio's ``root_joint``, as ``ik --floating-base`` adds
+    it), or ``robot`` itself when its root is already free."""
+    if robot.floating_base:
+        return robot
+    model = pin.buildModelFromXML(robot.text, pin.JointModelFreeFlyer())
+    return RobotModel(model, robot.metadata, robot.source, robot.text)
+
+
 def external_forces(robot: RobotModel, q: Array, loads: ExternalLoads, t: Array) -> Array:
     """Spatial forces of ``loads`` at times ``t`` per joint, in each joint's LOCAL frame.
 
@@ -106,7 +123,11 @@ def external_forces(robot: RobotModel, q: Array, loads: ExternalLoads, t: Array)
         (N, njoints, 6) [N, N m]: linear then angular part, joint 0 (the universe) included.
 
     Raises:
-        LoadError: A load on a body the model lacks, or not covering the times ``t``.
+        LoadError: A load on a body the model lacks, or not covering the times ``t``, or a
+            load whose point lies more than ``FAR_POINT_M`` from every link origin of the
+            subtree of its body (in a frame where its force is at least
+            ``FAR_POINT_MIN_FORCE_N``): lab-frame loads on a model whose base does not move
+            with the subject.
     """
     model = robot.model
     loads.check_bodies(body_names(robot))
@@ -116,6 +137,15 @@ def external_forces(robot: RobotModel, q: Array, loads: ExternalLoads, t: Array)
     frames = {f.name: i for i, f in enumerate(model.frames) if f.type == pin.FrameType.BODY}
     data = model.createData()
     out = np.zeros((len(q), model.njoints, 6))
+    subtree = {
+        load.body: [
+            i
+            for i, f in enumerate(model.frames)
+            if f.type == pin.FrameType.BODY
+            and f.parentJoint in model.subtrees[model.frames[frames[load.body]].parentJoint]
+        ]
+        for load in loads.loads
+    }
     for k in range(len(q)):
         pin.framesForwardKinematics(model, data, q[k])
         for load, (force, point, torque) in zip(loads.loads, sampled, strict=True):
@@ -130,11 +160,35 @@ def external_forces(robot: RobotModel, q: Array, loads: ExternalLoads, t: Array)
                 else (data.oMf[frames[load.point_frame]].act(point[k]))
             )
             f_w, tau_w = rot @ force[k], rot @ torque[k]
+            if np.linalg.norm(f_w) >= FAR_POINT_MIN_FORCE_N:
+                _check_near(loads, load.name, load.body, p, data, subtree[load.body], k, t)
             fid = frames[load.body]
             j = model.frames[fid].parentJoint
             local = data.oMi[j].actInv(pin.Force(f_w, tau_w + np.cross(p, f_w)))
             out[k, j] += local.vector
     return out
+
+
+def _check_near(
+    loads: ExternalLoads,
+    name: str,
+    body: str,
+    point: Array,
+    data: pin.Data,
+    links: list[int],
+    k: int,
+    t: Array,
+) -> None:
+    distance = min(float(np.linalg.norm(point - data.oMf[i].translation)) for i in links)
+    if distance > FAR_POINT_M:
+        raise LoadError(
+            loads.source,
+            f"loads.{name}",
+            f"its point is {distance:.3g} m from every link of body {body!r} and the links "
+            f"below it at frame {k + 1} (t = {float(t[k]):.6g} s), more than {FAR_POINT_M:g} m: "
+            "the load is not on that body (lab-frame loads need the base pose: `ik "
+            "--floating-base`, whose base_* columns `id` reads)",
+        )
 
 
 def rnea_reference(
@@ -291,6 +345,31 @@ def root_residuals(robot: RobotModel, q: Array, tau: Array) -> Array:
         rot = pin.Quaternion(qk[6], qk[3], qk[4], qk[5]).normalized().matrix()
         out[k, :3], out[k, 3:] = rot @ tk[:3], rot @ tk[3:6]
     return out
+
+
+def residual_summary(robot: RobotModel, q: Array, tau: Array, gravity: Sequence[float]) -> str:
+    """One line: the peak root residual force and moment, relative to body weight (force) and
+    body weight x mean height of the centre of mass above the world's origin (moment), as
+    Hicks et al. (2015, J Biomech Eng 137(2): 020905) judge OpenSim's residuals."""
+    res = root_residuals(robot, q, tau)
+    force = np.linalg.norm(res[:, :3], axis=1)
+    moment = np.linalg.norm(res[:, 3:], axis=1)
+    mass = float(pin.computeTotalMass(robot.model))
+    weight = mass * float(np.linalg.norm(gravity))
+    data = robot.model.createData()
+    up = -np.asarray(gravity, dtype=float) / max(float(np.linalg.norm(gravity)), 1e-300)
+    height = float(np.mean([up @ pin.centerOfMass(robot.model, data, qk) for qk in q]))
+    kf, km = int(np.argmax(force)), int(np.argmax(moment))
+    line = f"root residuals: peak force {force[kf]:.4g} N"
+    if weight > 0:
+        line += f" = {100 * force[kf] / weight:.3g} % of body weight ({weight:.4g} N)"
+    line += f" (frame {kf + 1}); peak moment {moment[km]:.4g} N m"
+    if weight > 0 and height > 0:
+        line += (
+            f" = {100 * moment[km] / (weight * height):.3g} % of body weight x centre-of-mass "
+            f"height ({height:.3g} m)"
+        )
+    return line + f" (frame {km + 1})"
 
 
 def generalized_force_columns(

@@ -40,6 +40,11 @@ class Motion:
         q: (N, n) angles [rad].
         v: (N, n) angular velocities [rad/s].
         a: (N, n) angular accelerations [rad/s^2].
+        base_q: (N, 7) a floating base's pose as Pinocchio's free flyer takes it: x, y, z [m]
+            and the unit quaternion qx, qy, qz, qw of the root in the world; None without.
+        base_v: (N, 6) its velocity as the free flyer's: linear [m/s] then angular [rad/s],
+            both in the root's axes.
+        base_a: (N, 6) its acceleration, the time derivative of ``base_v``'s components.
     """
 
     t: npt.NDArray[np.float64]
@@ -47,10 +52,14 @@ class Motion:
     q: npt.NDArray[np.float64]
     v: npt.NDArray[np.float64]
     a: npt.NDArray[np.float64]
+    base_q: npt.NDArray[np.float64] | None = None
+    base_v: npt.NDArray[np.float64] | None = None
+    base_a: npt.NDArray[np.float64] | None = None
 
     def __post_init__(self) -> None:
-        for arr in (self.t, self.q, self.v, self.a):
-            arr.setflags(write=False)
+        for arr in (self.t, self.q, self.v, self.a, self.base_q, self.base_v, self.base_a):
+            if arr is not None:
+                arr.setflags(write=False)
 
     def with_joints(self, joints: tuple[str, ...]) -> Motion:
         """This motion over ``joints``, in that order; joints it lacks stay at 0 (angle,
@@ -65,7 +74,16 @@ class Motion:
                     out[:, c] = x[:, src]
             return out
 
-        return Motion(np.array(self.t), tuple(joints), pick(self.q), pick(self.v), pick(self.a))
+        return Motion(
+            np.array(self.t),
+            tuple(joints),
+            pick(self.q),
+            pick(self.v),
+            pick(self.a),
+            self.base_q,
+            self.base_v,
+            self.base_a,
+        )
 
 
 def minimum_jerk(
@@ -158,11 +176,50 @@ def differentiate(
     return v, a
 
 
+def base_motion(
+    t: npt.NDArray[np.float64], pose: npt.NDArray[np.float64]
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """A floating base's free-flyer configuration, velocity and acceleration from its pose.
+
+    The six pose coordinates (x, y, z [m], roll, pitch, yaw [rad], R = Rz(yaw) Ry(pitch)
+    Rx(roll), continuous over time) are differentiated by the quintic spline of
+    ``differentiate``; the angles' rates become the angular velocity through the RPY Jacobian
+    (``pin.rpy.computeRpyJacobian``, singular at pitch = +-90 deg) and its time derivative:
+    omega = E(rpy) rpy', omega' = E rpy'' + E' rpy' in world axes. With R the root's rotation,
+    the free flyer's velocity is (R^T p', R^T omega) and its acceleration
+    (R^T p'' - w x v, R^T omega'), w and v its own angular and linear parts.
+
+    Returns:
+        ((N, 7) x, y, z, qx, qy, qz, qw; (N, 6) velocities; (N, 6) accelerations).
+    """
+    import pinocchio as pin
+
+    d1, d2 = differentiate(t, pose)
+    n = len(t)
+    q7, v6, a6 = np.empty((n, 7)), np.empty((n, 6)), np.empty((n, 6))
+    world = pin.ReferenceFrame.WORLD
+    for k in range(n):
+        rpy, rate, rate2 = pose[k, 3:], d1[k, 3:], d2[k, 3:]
+        rot = pin.rpy.rpyToMatrix(*rpy)
+        jac = pin.rpy.computeRpyJacobian(rpy, world)
+        djac = pin.rpy.computeRpyJacobianTimeDerivative(rpy, rate, world)
+        omega = rot.T @ (jac @ rate)
+        linear = rot.T @ d1[k, :3]
+        q7[k] = pin.SE3ToXYZQUAT(pin.SE3(rot, pose[k, :3]))
+        v6[k] = np.r_[linear, omega]
+        a6[k] = np.r_[
+            rot.T @ d2[k, :3] - np.cross(omega, linear), rot.T @ (jac @ rate2 + djac @ rate)
+        ]
+    return q7, v6, a6
+
+
 def motion_from_trajectory(traj: Trajectory, *, cutoff_hz: float | None = None) -> Motion:
     """A Motion from measured angles: optional zero-lag filtering, then spline derivatives.
 
     Velocities and accelerations the trajectory carries (``JOINT_v``, ``JOINT_a`` columns) are
-    used as given; the others are computed.
+    used as given; the others are computed. A floating base's pose (``Trajectory.base``) is
+    filtered alike and becomes the free flyer's ``base_q``, ``base_v``, ``base_a``
+    (``base_motion``).
 
     Raises:
         TrajectoryError: A time step shorter than ``MIN_TIME_STEP_S``, or derivatives that are
@@ -185,7 +242,13 @@ def motion_from_trajectory(traj: Trajectory, *, cutoff_hz: float | None = None) 
         v = np.where(np.isnan(traj.velocities), v, traj.velocities)
     if traj.accelerations is not None:
         a = np.where(np.isnan(traj.accelerations), a, traj.accelerations)
-    for name, values in (("velocities", v), ("accelerations", a)):
-        if not np.all(np.isfinite(values)):
+    base: tuple[npt.NDArray[np.float64] | None, ...] = (None, None, None)
+    if traj.base is not None:
+        pose = np.asarray(traj.base, dtype=float)
+        if cutoff_hz is not None:
+            pose = lowpass(traj.t, pose, cutoff_hz)
+        base = base_motion(np.asarray(traj.t), pose)
+    for name, values in (("velocities", v), ("accelerations", a), ("base", base[2])):
+        if values is not None and not np.all(np.isfinite(values)):
             raise TrajectoryError("angles", name, "not finite after differentiation")
-    return Motion(np.array(traj.t), traj.joints, q, v, a)
+    return Motion(np.array(traj.t), traj.joints, q, v, a, *base)

@@ -48,6 +48,9 @@ class Trajectory:
         velocities: (N, len(joints)) given angular velocities [rad/s], NaN where not given;
             None when the file had no velocity column.
         accelerations: As ``velocities``, for accelerations [rad/s^2].
+        base: (N, 6) pose of a floating base in the world: x, y, z [m], roll, pitch, yaw [rad]
+            (R = Rz(yaw) Ry(pitch) Rx(roll), unwrapped over time), from the file's ``base_*``
+            columns (``BASE_COLUMNS`` or OpenSim's ``BASE_FREEJOINT_COLUMNS``); None without.
     """
 
     t: npt.NDArray[np.float64]
@@ -55,9 +58,10 @@ class Trajectory:
     angles: npt.NDArray[np.float64]
     velocities: npt.NDArray[np.float64] | None = None
     accelerations: npt.NDArray[np.float64] | None = None
+    base: npt.NDArray[np.float64] | None = None
 
     def __post_init__(self) -> None:
-        for arr in (self.t, self.angles, self.velocities, self.accelerations):
+        for arr in (self.t, self.angles, self.velocities, self.accelerations, self.base):
             if arr is not None:
                 arr.setflags(write=False)
 
@@ -155,6 +159,17 @@ def load_coordinate_map(spec: str | Path) -> CoordinateMap:
 # --------------------------------------------------------------------------- reading
 
 
+#: Base-pose columns of ``humanbody ik --floating-base``: x, y, z [m] of the root in the world,
+#: then roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)) [rad, or deg in a ``.mot``].
+BASE_COLUMNS = ("base_tx", "base_ty", "base_tz", "base_roll", "base_pitch", "base_yaw")
+#: The same pose as the coordinates of the OpenSim ``FreeJoint`` our ``.osim`` export writes
+#: (``humanbody.export.OSIM_FREE_COORDINATES``: R = Rx(rx) Ry(ry) Rz(rz)), as OpenSim's IK
+#: writes them.
+BASE_FREEJOINT_COLUMNS = ("base_tx", "base_ty", "base_tz", "base_rx", "base_ry", "base_rz")
+_BASE_NAMES = frozenset(BASE_COLUMNS + BASE_FREEJOINT_COLUMNS)
+#: Columns of ``humanbody ik``'s CSV that report its fit, not the motion: not read.
+IK_FIT_COLUMNS = ("rms_error_m", "max_error_m", "worst_marker")
+
 #: Formats read_angles accepts, by the name the messages use.
 FORMATS = ("csv", "opensim", "kinovea")
 
@@ -171,6 +186,7 @@ def read_angles(
     time_unit: str | None = None,
     coordinate_map: CoordinateMap | str | Path | None = None,
     skip_unknown: bool = False,
+    base: bool | None = None,
 ) -> Trajectory:
     """Read joint angles from our CSV, an OpenSim ``.mot``/``.sto`` or a Kinovea CSV export.
 
@@ -195,6 +211,9 @@ def read_angles(
             for are ignored with a warning.
         skip_unknown: Ignore (with a warning) columns that are neither the model's joints nor
             in the map, instead of refusing the file.
+        base: Read the base-pose columns (``BASE_COLUMNS`` or ``BASE_FREEJOINT_COLUMNS``, all
+            six or none) into ``Trajectory.base``; None reads them when the model has a
+            floating base. Such columns are never skipped as unknown when read.
 
     Raises:
         InputFileError: The file is missing or unreadable, or the map cannot be read.
@@ -212,8 +231,10 @@ def read_angles(
         raise TrajectoryError(src, "t", f"time unit {time_unit!r} not accepted: expected s or ms")
     fmt = _detect(path)
 
+    accept_base = robot.floating_base if base is None else base
+
     def plan(header: list[str]) -> _Plan:
-        return _plan(src, fmt, header, robot, coordinate_map, skip_unknown)
+        return _plan(src, fmt, header, robot, coordinate_map, skip_unknown, accept_base)
 
     if fmt == "opensim":
         table = _read_opensim(path, src, plan)
@@ -296,6 +317,7 @@ def _plan(
     robot: RobotModel,
     cmap: CoordinateMap | None,
     skip_unknown: bool,
+    accept_base: bool = False,
 ) -> _Plan:
     """Check a header and say what each column gives; refuse unknown and repeated columns."""
     seen: set[str] = set()
@@ -322,6 +344,11 @@ def _plan(
     ignored: list[str] = []
     for i, name in enumerate(header):
         if i == times[0]:
+            continue
+        if fmt == "csv" and name in IK_FIT_COLUMNS:
+            continue  # ik's own report of its fit, beside the angles it wrote
+        if accept_base and name in _BASE_NAMES:
+            columns.append((i, name, "base", 1.0, 0.0, name))
             continue
         kind, base = "q", name
         if fmt == "opensim" and (m := _STATES_COLUMN.fullmatch(name)):
@@ -453,8 +480,54 @@ def _assemble(
                     f"[{f(lo):.6g}, {f(hi):.6g}] {unit}{assumed}; use --allow-out-of-range "
                     "to accept",
                 )
+    base = _base_pose(src, values, plan, to_rad)
     # t and angles are new arrays (arithmetic), not views of values.
-    return Trajectory(t, joints, angles, derivatives.get("v"), derivatives.get("a"))
+    return Trajectory(t, joints, angles, derivatives.get("v"), derivatives.get("a"), base)
+
+
+def _base_pose(
+    src: str, values: npt.NDArray[np.float64], plan: _Plan, to_rad: float
+) -> npt.NDArray[np.float64] | None:
+    """(N, 6) x, y, z, roll, pitch, yaw [m, rad] from the plan's base columns, or None."""
+    given = {name: i for i, _, kind, _, _, name in plan.columns if kind == "base"}
+    if not given:
+        return None
+    kinds = [n for n in (BASE_COLUMNS, BASE_FREEJOINT_COLUMNS) if any(c in given for c in n[3:])]
+    if len(kinds) > 1:
+        raise TrajectoryError(
+            src,
+            ", ".join(sorted(given)),
+            "the base's rotation given twice: base_roll, base_pitch, base_yaw or OpenSim's "
+            "base_rx, base_ry, base_rz, not both",
+        )
+    names = kinds[0] if kinds else BASE_COLUMNS
+    missing = [n for n in names if n not in given]
+    if missing:
+        raise TrajectoryError(
+            src,
+            ", ".join(missing),
+            f"missing: a floating base's pose needs all six of {', '.join(names)}; the file "
+            f"gives {', '.join(n for n in names if n in given)}",
+        )
+    pose = np.column_stack([values[:, given[n]] for n in names])
+    pose[:, 3:] *= to_rad
+    if names is BASE_FREEJOINT_COLUMNS:
+        pose[:, 3:] = [_xyz_to_rpy(row) for row in pose[:, 3:]]
+    pose[:, 3:] = np.unwrap(pose[:, 3:], axis=0)
+    return pose
+
+
+def _xyz_to_rpy(angles: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """Roll, pitch, yaw (R = Rz Ry Rx) of the rotation R = Rx(rx) Ry(ry) Rz(rz) [rad]."""
+    import pinocchio as pin
+
+    rx, ry, rz = angles
+    rot = (
+        pin.rpy.rpyToMatrix(rx, 0.0, 0.0)
+        @ pin.rpy.rpyToMatrix(0.0, ry, 0.0)
+        @ pin.rpy.rpyToMatrix(0.0, 0.0, rz)
+    )
+    return np.asarray(pin.rpy.matrixToRpy(rot))
 
 
 # ----------------------------------------------------------------------------- our CSV
@@ -499,6 +572,8 @@ def _read_fast(path: Path) -> tuple[list[str], npt.NDArray[np.float64]] | None:
         if '"' in text or "\r" in text.rstrip("\r\n"):
             return None
         header = [c.strip() for c in row]
+        if any(h in IK_FIT_COLUMNS for h in header):
+            return None  # ik's CSV (a text column): the per-field scan skips its fit columns
         with warnings.catch_warnings():
             warnings.simplefilter("error")  # "input contained no data"
             values = np.loadtxt(
@@ -539,7 +614,7 @@ def _read_slow(
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", InputColumnsWarning)  # said once, by the caller's plan
         plan(header)
-    values = _scan(src, header, records[1:], "t")
+    values = _scan(src, header, records[1:], "t", skip=IK_FIT_COLUMNS)
     return header, values, [i for i, _ in records[1:]]
 
 
@@ -550,6 +625,7 @@ def _scan(
     time: str,
     convert: Callable[[str], str] = str,
     empty: str = "",
+    skip: tuple[str, ...] = (),
 ) -> npt.NDArray[np.float64]:
     """Values of data rows (file line, cells), the first bad field named by column and line."""
     if not records:
@@ -559,6 +635,9 @@ def _scan(
         if len(row) != len(header):
             raise TrajectoryError(src, f"row {i}", f"{len(row)} values, expected {len(header)}")
         for j, cell in enumerate(row):
+            if header[j] in skip:
+                values[k, j] = math.nan
+                continue
             try:
                 v = float(convert(cell))
             except ValueError:
