@@ -149,6 +149,11 @@ def _read_csv(path):
 
 
 def _ik_id(trial, urdf, name):
+    """``ik --floating-base`` then ``id --loads`` on ``urdf``, once per name: the paths of the
+    angles and moments CSVs, and id's stderr."""
+    runs = trial.setdefault("runs", {})
+    if name in runs:
+        return runs[name]
     tmp = trial["dir"]
     angles = tmp / f"{name}.csv"
     argv = ["ik", urdf, "--markers", tmp / "trial.trc", "--floating-base", "-o", angles]
@@ -158,7 +163,8 @@ def _ik_id(trial, urdf, name):
     argv = ["id", urdf, "--angles", angles, "--loads", tmp / "loads.toml", "-o", out]
     status, _, err = run_main(argv)
     assert status == 0, err
-    return angles, out, err
+    runs[name] = angles, out, err
+    return runs[name]
 
 
 def _opensim_id(trial):
@@ -257,10 +263,7 @@ def test_a_lab_frame_load_far_from_its_body_is_refused(trial):
     """Without the base pose the leg stays at the origin, a metre from the lab-frame force:
     refused, naming the load, the distance and the frame."""
     tmp = trial["dir"]
-    header, fitted = _read_csv(tmp / "free.csv") if (tmp / "free.csv").exists() else (None, None)
-    if header is None:
-        _ik_id(trial, trial["free"], "free")
-        header, fitted = _read_csv(tmp / "free.csv")
+    header, fitted = _read_csv(_ik_id(trial, trial["free"], "free")[0])
     joints = list(trial["robot"].joint_names)
     keep = [0, *(header.index(j) for j in joints)]
     rows = [",".join(repr(float(v)) for v in r) for r in fitted[:, keep]]
@@ -269,3 +272,32 @@ def test_a_lab_frame_load_far_from_its_body_is_refused(trial):
     result = run_main(argv)
     assert_bad_input(result, "right_grf")
     assert " m from every link of body 'foot'" in result[2] and "frame 1 (t = 0 s)" in result[2]
+
+
+def test_opensim_freejoint_columns_give_the_same_moments_and_a_partial_base_is_refused(trial):
+    """The base as OpenSim's IK writes our export's FreeJoint (base_rx, base_ry, base_rz,
+    base_tx, ...; ``export.freejoint_coordinates``) gives what ik's base_roll... give; a base
+    without all six columns is refused, not dropped, even with --skip-unknown-columns."""
+    from humanbody.export import OSIM_FREE_COORDINATES, freejoint_coordinates
+    from humanbody.trajectory import BASE_COLUMNS
+
+    tmp = trial["dir"]
+    angles, out, _ = _ik_id(trial, trial["free"], "free")
+    header, fitted = _read_csv(angles)
+    joints = list(trial["robot"].joint_names)
+    free = freejoint_coordinates(fitted[:, [header.index(c) for c in BASE_COLUMNS]])
+    table = np.column_stack([fitted[:, [header.index(c) for c in ["t", *joints]]], free])
+    rows = [",".join(repr(float(v)) for v in r) for r in table]
+    opensim = tmp / "opensim_base.csv"
+    opensim.write_text(",".join(["t", *joints, *OSIM_FREE_COORDINATES]) + "\n" + "\n".join(rows))
+    moments = tmp / "opensim_base_id.csv"
+    argv = ["id", trial["free"], "--angles", opensim, "--loads", tmp / "loads.toml"]
+    assert run_main([*argv, "-o", moments])[0] == 0
+    expected = _read_csv(out)[1]
+    np.testing.assert_allclose(
+        _read_csv(moments)[1], expected, rtol=0, atol=1e-9 * np.abs(expected).max()
+    )
+    partial = tmp / "partial.csv"
+    partial.write_text("\n".join(r.rsplit(",", 1)[0] for r in opensim.read_text().splitlines()))
+    argv = ["id", trial["urdf"], "--angles", partial, "--skip-unknown-columns"]
+    assert_bad_input(run_main(argv), "base_tz: missing: a floating base's pose needs all six")

@@ -319,6 +319,17 @@ def _id_loads(args: argparse.Namespace, robot: object) -> object:
     return loads
 
 
+def _subject_mass(robot: object) -> float | None:
+    """The subject's mass of a humanbody model (its provenance ``mass_kg``), if usable."""
+    import math
+
+    try:
+        mass = float(robot.metadata.provenance.get("mass_kg"))  # type: ignore[attr-defined]
+    except (TypeError, ValueError):
+        return None
+    return mass if math.isfinite(mass) and mass > 0 else None
+
+
 def _normalising_mass(args: argparse.Namespace, robot: object) -> float | None:
     """The mass of --per-kg: --mass, else the subject's (a humanbody model's provenance), else
     the model's total mass; None without --per-kg."""
@@ -346,7 +357,7 @@ def _normalising_mass(args: argparse.Namespace, robot: object) -> float | None:
             mass = math.nan
         if not (math.isfinite(mass) and lo <= mass <= hi):
             raise UsageError(
-                f"--per-kg: {args.urdf}: <provenance key=\"mass_kg\"> is {given!r}, not "
+                f'--per-kg: {args.urdf}: <provenance key="mass_kg"> is {given!r}, not '
                 f"accepted: {accepted}; give --mass KG"
             )
         return mass
@@ -429,7 +440,8 @@ def cmd_id(args: argparse.Namespace) -> int:
     fext = None if loads is None else external_forces(robot, q, loads, motion.t)  # type: ignore[arg-type]
     tau = rnea(robot, q, v, a, gravity=args.gravity, fext=fext)
     if robot.floating_base:
-        print(f"id: {residual_summary(robot, q, tau, args.gravity)}", file=sys.stderr)
+        body = mass if mass is not None else _subject_mass(robot)
+        print(f"id: {residual_summary(robot, q, tau, args.gravity, body)}", file=sys.stderr)
     if mass is not None:
         tau = tau / mass
     names, cols = generalized_force_columns(robot, q, tau)

@@ -347,14 +347,22 @@ def root_residuals(robot: RobotModel, q: Array, tau: Array) -> Array:
     return out
 
 
-def residual_summary(robot: RobotModel, q: Array, tau: Array, gravity: Sequence[float]) -> str:
+def residual_summary(
+    robot: RobotModel,
+    q: Array,
+    tau: Array,
+    gravity: Sequence[float],
+    mass: float | None = None,
+) -> str:
     """One line: the peak root residual force and moment, relative to body weight (force) and
-    body weight x mean height of the centre of mass above the world's origin (moment), as
-    Hicks et al. (2015, J Biomech Eng 137(2): 020905) judge OpenSim's residuals."""
+    body weight x mean height of the model's centre of mass above the world's origin (moment),
+    as Hicks et al. (2015, J Biomech Eng 137(2): 020905) judge OpenSim's residuals. The body
+    mass is ``mass`` (the subject's, e.g. of a one-leg model), else the model's."""
     res = root_residuals(robot, q, tau)
     force = np.linalg.norm(res[:, :3], axis=1)
     moment = np.linalg.norm(res[:, 3:], axis=1)
-    mass = float(pin.computeTotalMass(robot.model))
+    if mass is None:
+        mass = float(pin.computeTotalMass(robot.model))
     weight = mass * float(np.linalg.norm(gravity))
     data = robot.model.createData()
     up = -np.asarray(gravity, dtype=float) / max(float(np.linalg.norm(gravity)), 1e-300)
@@ -362,7 +370,8 @@ def residual_summary(robot: RobotModel, q: Array, tau: Array, gravity: Sequence[
     kf, km = int(np.argmax(force)), int(np.argmax(moment))
     line = f"root residuals: peak force {force[kf]:.4g} N"
     if weight > 0:
-        line += f" = {100 * force[kf] / weight:.3g} % of body weight ({weight:.4g} N)"
+        share = 100 * force[kf] / weight
+        line += f" = {share:.3g} % of body weight ({mass:.4g} kg: {weight:.4g} N)"
     line += f" (frame {kf + 1}); peak moment {moment[km]:.4g} N m"
     if weight > 0 and height > 0:
         line += (
