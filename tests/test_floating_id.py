@@ -297,6 +297,17 @@ def test_opensim_freejoint_columns_give_the_same_moments_and_a_partial_base_is_r
     np.testing.assert_allclose(
         _read_csv(moments)[1], expected, rtol=0, atol=1e-9 * np.abs(expected).max()
     )
+    # fk places the floating model by the same columns: the effector where the truth has it.
+    status, text, _ = run_main(["fk", trial["free"], "--angles", angles])
+    assert status == 0
+    robot = trial["robot"]
+    data = robot.model.createData()
+    pin.framesForwardKinematics(robot.model, data, trial["q"][5])
+    row = [float(v) for v in text.splitlines()[6].split(",")[1:4]]
+    assert (
+        np.abs(np.array(row) - data.oMf[robot.frame_id(robot.default_frame)].translation).max()
+        < 1e-7
+    )
     partial = tmp / "partial.csv"
     partial.write_text("\n".join(r.rsplit(",", 1)[0] for r in opensim.read_text().splitlines()))
     argv = ["id", trial["urdf"], "--angles", partial, "--skip-unknown-columns"]
