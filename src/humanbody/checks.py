@@ -1059,7 +1059,14 @@ def loads_rnea_vs_mujoco(
     loads = example_loads(robot, t, seed)
     ours_loads = perturb(loads) if perturb is not None else loads
     gravity = (0.0, 0.0, -9.81)
-    ours = rnea(robot, q, v, a, gravity=gravity, fext=external_forces(robot, q, ours_loads, t))
+    ours = rnea(
+        robot,
+        q,
+        v,
+        a,
+        gravity=gravity,
+        fext=external_forces(robot, q, ours_loads, t, far_point_m=None),
+    )
     ref = mujoco_torques_with_loads(to_string(chain), robot, q, v, a, loads, t, gravity)
     return float(np.abs(ours - ref).max() / np.abs(ref).max())
 

@@ -105,7 +105,14 @@ def with_free_root(robot: RobotModel) -> RobotModel:
     return RobotModel(model, robot.metadata, robot.source, robot.text)
 
 
-def external_forces(robot: RobotModel, q: Array, loads: ExternalLoads, t: Array) -> Array:
+def external_forces(
+    robot: RobotModel,
+    q: Array,
+    loads: ExternalLoads,
+    t: Array,
+    *,
+    far_point_m: float | None = FAR_POINT_M,
+) -> Array:
     """Spatial forces of ``loads`` at times ``t`` per joint, in each joint's LOCAL frame.
 
     A load on body B is a force f and a torque tau (in its force frame) acting at a point p
@@ -118,6 +125,8 @@ def external_forces(robot: RobotModel, q: Array, loads: ExternalLoads, t: Array)
         q: (N, nq) configurations.
         loads: The loads (their bodies checked against the model here).
         t: (N,) times [s] of the configurations.
+        far_point_m: The largest distance of a load's point from its body's subtree
+            (``FAR_POINT_M``); None judges no distance (synthetic loads of the cross-checks).
 
     Returns:
         (N, njoints, 6) [N, N m]: linear then angular part, joint 0 (the universe) included.
@@ -160,8 +169,9 @@ def external_forces(robot: RobotModel, q: Array, loads: ExternalLoads, t: Array)
                 else (data.oMf[frames[load.point_frame]].act(point[k]))
             )
             f_w, tau_w = rot @ force[k], rot @ torque[k]
-            if np.linalg.norm(f_w) >= FAR_POINT_MIN_FORCE_N:
-                _check_near(loads, load.name, load.body, p, data, subtree[load.body], k, t)
+            if far_point_m is not None and np.linalg.norm(f_w) >= FAR_POINT_MIN_FORCE_N:
+                links = subtree[load.body]
+                _check_near(loads, load.name, load.body, p, data, links, k, t, far_point_m)
             fid = frames[load.body]
             j = model.frames[fid].parentJoint
             local = data.oMi[j].actInv(pin.Force(f_w, tau_w + np.cross(p, f_w)))
@@ -178,14 +188,15 @@ def _check_near(
     links: list[int],
     k: int,
     t: Array,
+    limit: float,
 ) -> None:
     distance = min(float(np.linalg.norm(point - data.oMf[i].translation)) for i in links)
-    if distance > FAR_POINT_M:
+    if distance > limit:
         raise LoadError(
             loads.source,
             f"loads.{name}",
             f"its point is {distance:.3g} m from every link of body {body!r} and the links "
-            f"below it at frame {k + 1} (t = {float(t[k]):.6g} s), more than {FAR_POINT_M:g} m: "
+            f"below it at frame {k + 1} (t = {float(t[k]):.6g} s), more than {limit:g} m: "
             "the load is not on that body (lab-frame loads need the base pose: `ik "
             "--floating-base`, whose base_* columns `id` reads)",
         )
