@@ -158,7 +158,22 @@ def test_external_loads_xml_is_read_as_opensim_reads_it(opensim_forces):
         assert np.abs(load.force[:, 2]).max() > 800  # N: the vertical is our z now
 
 
-def test_id_applies_the_loads_opensim_reads(opensim_forces):
+@pytest.fixture
+def loads_far_from_the_leg(monkeypatch):
+    """The fixed-base leg stands at the world origin while the trial's plates lie a metre away
+    in the lab: ``id`` refuses such loads (tests/test_floating_id.py). These tests compare only
+    how the loads are read and applied, so the distance is not judged here."""
+    import functools
+
+    import humanbody.dynamics
+
+    real = humanbody.dynamics.external_forces
+    monkeypatch.setattr(
+        humanbody.dynamics, "external_forces", functools.partial(real, far_point_m=None)
+    )
+
+
+def test_id_applies_the_loads_opensim_reads(opensim_forces, loads_far_from_the_leg):
     """``id --loads TRIAL_grf.xml --lab-axes opensim --coordinate-map opensim-gait2392`` on a
     right leg: the right plate acts on the foot (calcn_r -> foot_r -> the leg's foot), the left
     plate is left out in one line, and the torques equal RNEA with OpenSim's values of the
@@ -205,7 +220,9 @@ def _xml(tmp_path, old="", new="", cutoff=None):
 _CUT = "lowpass_cutoff_frequency_for_load_kinematics"
 
 
-def test_the_files_kinematics_cutoff_filters_the_angles_unless_cutoff_is_given(tmp_path):
+def test_the_files_kinematics_cutoff_filters_the_angles_unless_cutoff_is_given(
+    tmp_path, loads_far_from_the_leg
+):
     base = ["id", LEG, *ANGLES, "--lab-axes", "opensim"]
     status, filtered, err = run_main([*base, "--loads", _xml(tmp_path, cutoff=6)])
     assert status == 0, err
