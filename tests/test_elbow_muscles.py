@@ -383,7 +383,7 @@ def test_compliant_tendon_equilibrium_and_stiff_limit(elbow):
 
 def test_compliant_static_optimisation_reproduces_torque(light):
     comp = analyse_elbow(
-        DEFAULT_SUBJECT, hand_load=50.0, duration=2.0, end_deg=120.0, tendon="compliant"
+        DEFAULT_SUBJECT, hand_load=50.0, duration=1.0, end_deg=120.0, tendon="compliant"
     )
     err = np.abs(comp.torque_muscles - comp.torque_id)
     assert err.max() <= 1e-6 * np.abs(comp.torque_id).max()

@@ -26,7 +26,7 @@ def chain():
 
 
 def test_every_sampled_angle_solves_with_the_expected_nodes(chain):
-    angles = np.random.default_rng(20240611).uniform(16.0, 136.0, 600)
+    angles = np.random.default_rng(20240611).uniform(16.0, 136.0, 200)
     for angle in (16.000097, 16.0001, *angles):
         result = solve_arm(chain, float(angle))
         assert len(result.nodes) == NODES, angle

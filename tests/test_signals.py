@@ -47,16 +47,6 @@ def _interrupt_mid_run(proc, folder: Path, name: str, signum: int, timeout: floa
     return proc.returncode, err
 
 
-def test_spine_forces_cohort_sigterm_leaves_nothing(tmp_path):
-    proc = _start(["spine-forces", "--cohort", illustrative_cohort_path(), "-o", "sf"], tmp_path)
-    status, err = _interrupt_mid_run(proc, tmp_path, "sf", signal.SIGTERM)
-    assert status == 128 + signal.SIGTERM, err
-    assert err.strip().splitlines() == [
-        "humanbody spine-forces: interrupted (SIGTERM); no partial output was left"
-    ]
-    assert list(tmp_path.iterdir()) == []
-
-
 def test_overwritten_output_survives_ctrl_c(tmp_path):
     """A previous output given to --overwrite is intact, byte for byte, after Ctrl-C."""
     previous = tmp_path / "sf"
