@@ -154,8 +154,12 @@ def test_regenerate_check(tmp_path):
     assert run_main(["regenerate", "--check", "-o", tmp_path])[0] == 0
 
 
-def test_cases_writes_csv_and_png(tmp_path, capsys):
-    """`humanbody cases` writes a CSV and a PNG per case and names the planes."""
+def test_cases_writes_csv_and_png(tmp_path, capsys, monkeypatch):
+    """`humanbody cases` writes a CSV and a PNG per case and names the planes (the figures
+    written undrawn: tests/test_examples.py checks them drawn, through the same writer)."""
+    from tests.test_reproduce import _undrawn_figure
+
+    monkeypatch.setattr("humanbody.reports.cases.save_figure", _undrawn_figure)
     assert main(["cases", "-o", str(tmp_path)]) == 0
     out = capsys.readouterr().out
     assert "arm 4 DoF: plane x0y0 (thesis text says x0z0" in out

@@ -10,6 +10,29 @@ import pytest
 from tests.cli import run_main
 
 
+def _undrawn_figure(figure, path, *, dpi=90):
+    """``files.save_figure`` without the drawing: the smallest PNG, written the same way."""
+    import matplotlib.pyplot as plt
+
+    from humanbody.files import write_bytes
+
+    plt.close(figure)
+    return write_bytes(path, _PNG_1X1)
+
+
+def _png_1x1() -> bytes:
+    import io
+
+    from PIL import Image  # matplotlib's own PNG writer
+
+    buf = io.BytesIO()
+    Image.new("RGB", (1, 1), "white").save(buf, format="PNG")
+    return buf.getvalue()
+
+
+_PNG_1X1 = _png_1x1()
+
+
 @pytest.fixture(scope="module")
 def run(tmp_path_factory, surrogate_fit):
     """``humanbody reproduce`` in-process, with the session's surrogate fit, a one-entry
@@ -33,6 +56,10 @@ def run(tmp_path_factory, surrogate_fit):
     one = tuple(c for c in REGISTRY if c.name.startswith("printed thesis matrices"))
     out = tmp_path_factory.mktemp("reproduce") / "out"
     with pytest.MonkeyPatch.context() as mp:
+        # Each figure is written but not drawn (drawing is most of the run's time): the report
+        # is checked here, the figures by the tests of their writers and of the examples.
+        for module in ("cases", "elbow", "fem", "muscle", "spine"):
+            mp.setattr(f"humanbody.reports.{module}.save_figure", _undrawn_figure)
         mp.setattr(surrogate, "fit_surrogate", fit)
         mp.setattr(reproduce, "SCALE_SUBJECTS", 300)
         mp.setattr(reproduce, "SCALE_REPEATS", 5)
