@@ -239,7 +239,7 @@ def build_body(
 
 def _lumbar_joint(links: list[Link], joints: list[Joint]) -> tuple[list[Link], list[Joint]]:
     """The spine's ``trunk_flexion`` replaced by the three hinges of ``LUMBAR``, at its origin."""
-    (old,) = [j for j in joints if j.name == "trunk_flexion"]
+    old = next(j for j in joints if j.name == "trunk_flexion")
     at = next(i for i, link in enumerate(links) if link.name == old.child)
     new_links = [Link(link, Inertial.virtual()) for _, link, _, _ in LUMBAR[:2]]
     new_joints = []

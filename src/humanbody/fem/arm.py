@@ -216,7 +216,11 @@ def forearm_nodes(geo: ArmGeometry) -> list[Array]:
     return [p for _, _, p in sorted(nodes, key=lambda n: (n[0], n[1]))]
 
 
-def solve_arm(chain: Chain, angle_deg: float, options: FemOptions = FemOptions()) -> FemResult:
+#: The thesis's materials, loads and cross-section (``FemOptions()``), the default of every solve.
+DEFAULT_OPTIONS = FemOptions()
+
+
+def solve_arm(chain: Chain, angle_deg: float, options: FemOptions = DEFAULT_OPTIONS) -> FemResult:
     """Static analysis of the FE arm at one elbow angle.
 
     Raises:
@@ -309,7 +313,7 @@ def solve_arm(chain: Chain, angle_deg: float, options: FemOptions = FemOptions()
 def sweep(
     chain: Chain,
     angles_deg: tuple[float, ...] = THESIS_ANGLES_DEG,
-    options: FemOptions = FemOptions(),
+    options: FemOptions = DEFAULT_OPTIONS,
     *,
     progress: bool = False,
 ) -> list[FemResult]:
