@@ -11,6 +11,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from humanbody.dynamics import ROOT_RESIDUALS
 from tests.cli import assert_bad_input, run_main
 
 #: The trial: 40 frames at 50 Hz. Every coordinate is a polynomial of degree <= 5 in time, which
@@ -172,6 +173,7 @@ def _opensim_id(trial):
     an ExternalForce read from the same .mot: (N, nv) in our columns' order (residuals in
     world axes at the root's origin, then the joints)."""
     osim = pytest.importorskip("opensim")
+    from humanbody.checks import opensim_speed_index
     from humanbody.export import OSIM_FREE_COORDINATES, freejoint_coordinates
 
     tmp, robot = trial["dir"], trial["robot"]
@@ -193,11 +195,7 @@ def _opensim_id(trial):
     state = model.initSystem()
     coords = model.getCoordinateSet()
     names = [*OSIM_FREE_COORDINATES, *robot.joint_names]
-    index = {}
-    for name in names:
-        state.updU().setToZero()
-        coords.get(name).setSpeedValue(state, 1.0)
-        index[name] = int(np.argmax(np.abs(state.getU().to_numpy())))
+    index = opensim_speed_index(model, state, names)
     solver = osim.InverseDynamicsSolver(model)
     q, omega, domega = _truth(robot)
     free = freejoint_coordinates(q[:, :7])
@@ -236,14 +234,7 @@ def test_ik_to_id_on_a_moving_leg_equals_opensim(trial):
     assert "id: root residuals: peak force" in err and "% of body weight" in err
     cols, ours = _read_csv(out)
     robot = trial["robot"]
-    assert cols[1:7] == [
-        "root_tx_force",
-        "root_ty_force",
-        "root_tz_force",
-        "root_rx_moment",
-        "root_ry_moment",
-        "root_rz_moment",
-    ]
+    assert tuple(cols[1:7]) == ROOT_RESIDUALS
     assert cols[7:] == list(robot.joint_names)
     ref = _opensim_id(trial)
     interior = slice(3, FRAMES - 3)

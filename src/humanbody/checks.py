@@ -1203,6 +1203,19 @@ def mjcf_vs_pinocchio(
     return worst
 
 
+def opensim_speed_index(model: Any, state: Any, names: Sequence[str]) -> dict[str, int]:
+    """Coordinate name -> its index in an OpenSim state's speeds ``u`` (set one speed, see which
+    ``u`` moves; the order of ``u`` is the multibody tree's, not the coordinate set's)."""
+    coords = model.getCoordinateSet()
+    index = {}
+    for name in names:
+        state.updU().setToZero()
+        coords.get(name).setSpeedValue(state, 1.0)
+        index[name] = int(np.argmax(np.abs(state.getU().to_numpy())))
+    state.updU().setToZero()
+    return index
+
+
 def osim_vs_pinocchio(
     perturb: Perturbation = None,
     kind: str = "arm",
@@ -1241,11 +1254,7 @@ def osim_vs_pinocchio(
             muscles.get(i).set_appliesForce(False)
         state = model.initSystem()
         coords = model.getCoordinateSet()
-        index = {}
-        for name in robot.joint_names:
-            state.updU().setToZero()
-            coords.get(name).setSpeedValue(state, 1.0)
-            index[name] = int(np.argmax(np.abs(state.getU().to_numpy())))
+        index = opensim_speed_index(model, state, robot.joint_names)
         solver = osim.InverseDynamicsSolver(model)
         q, v, a = _states(robot, part, states, seed)
         ours = _ours_id(robot, q, v, a)
@@ -1484,11 +1493,7 @@ def floating_vs_engines(
         state = model.initSystem()
         coords = model.getCoordinateSet()
         names = [*OSIM_FREE_COORDINATES, *robot.joint_names]
-        index = {}
-        for name in names:
-            state.updU().setToZero()
-            coords.get(name).setSpeedValue(state, 1.0)
-            index[name] = int(np.argmax(np.abs(state.getU().to_numpy())))
+        index = opensim_speed_index(model, state, names)
         solver = osim.InverseDynamicsSolver(model)
         free = m.joint(FLOATING_JOINT)
         fq, fv = free.qposadr[0], free.dofadr[0]
