@@ -515,7 +515,8 @@ def cmd_id(args: argparse.Namespace) -> int:
     tau = rnea(robot, q, v, a, gravity=args.gravity, fext=fext)
     if robot.floating_base:
         body = mass if mass is not None else _subject_mass(robot)
-        print(f"id: {residual_summary(robot, q, tau, args.gravity, body)}", file=sys.stderr)
+        summary = residual_summary(robot, q, tau, args.gravity, body)
+        print(f"humanbody id: {summary}", file=sys.stderr)
     if mass is not None:
         tau = tau / mass
     names, cols = generalized_force_columns(robot, q, tau)
