@@ -340,3 +340,35 @@ def test_id_output_equal_to_its_loads_file_is_refused(arm_and_angles):
     result = run_main(["id", urdf, "--angles", angles, "--loads", loads, "-o", loads])
     assert_bad_input(result, ["-o", "is also an input"])
     assert loads.read_text() == "t,x\n0,1\n"
+
+
+def test_two_runs_on_one_folder_keep_the_first(tmp_path):
+    """Two runs given the same -o at once: the one that finishes second is refused instead of
+    silently replacing the first one's output (issue 26)."""
+    from humanbody.files import OutputError, output_dir
+
+    out = tmp_path / "out"
+    with pytest.raises(OutputError, match="written by another run"), output_dir(out) as second:
+        with output_dir(out) as first:  # starts later, finishes first
+            (first / "result.csv").write_text("first\n")
+        (second / "result.csv").write_text("second\n")
+    assert (out / "result.csv").read_text() == "first\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_full_disk_without_a_file_name_names_the_output(tmp_path, monkeypatch):
+    """A write that fails with no file name in the error (a full disk seen by ``write()``)
+    still names the output in its one line (issue 26)."""
+    import humanbody.files
+
+    def full(path, text):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(humanbody.files, "write_text", full)
+    out = tmp_path / "out"
+    status, _, err = run_main(["spine-forces", "--cohort", _cohort(tmp_path, 2), "-o", out])
+    assert status == 1, err
+    assert err.strip().splitlines() == [
+        f"humanbody spine-forces: error: -o {out}: No space left on device"
+    ]
+    assert not out.exists()

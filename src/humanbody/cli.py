@@ -1871,7 +1871,9 @@ def _main(args: argparse.Namespace) -> int:
         print(f"humanbody {args.command}: error: {missing}", file=sys.stderr)
         return 2
     except OSError as e:  # the machine, not the input: a full disk, a vanished folder
-        where = f"{e.filename}: " if e.filename else ""
+        output = getattr(args, "final_output", None) or getattr(args, "output", None)
+        # a failed write (a full disk) names no file: name the output that was being written
+        where = f"{e.filename}: " if e.filename else (f"-o {output}: " if output else "")
         reason = e.strerror or str(e)
         print(f"humanbody {args.command}: error: {_shown(args, where + reason)}", file=sys.stderr)
         return 1

@@ -173,7 +173,9 @@ def output_dir(
     """A fresh temporary folder beside ``path`` to write into, swapped in when the block ends.
 
     On success the temporary folder becomes ``path`` (replacing a folder humanbody wrote before,
-    when ``overwrite``); on any failure it is removed and ``path`` is left as it was.
+    when ``overwrite``); on any failure it is removed and ``path`` is left as it was. A folder
+    that another run put at ``path`` meanwhile (two runs given the same ``-o``) is not
+    replaced: the later run is refused (:class:`OutputError`) and the earlier run's output stays.
     """
     path = check_output_dir(path, flag=flag, overwrite=overwrite)
     created = path.parent  # the outermost folder this call creates, removed again on failure
@@ -182,10 +184,18 @@ def output_dir(
     created = None if created.exists() else created  # type: ignore[assignment]
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+    before = _identity(path)  # another run that writes the same folder meanwhile changes it
     try:
         (tmp / MARKER).write_text(f"written by humanbody {command}\n".rstrip() + "\n")
         yield tmp
         interrupts.check()  # a stop signal that a library swallowed: no output after all
+        if _identity(path) != before:
+            raise OutputError(
+                flag,
+                path,
+                "was written by another run while this one ran; this run's output was not kept "
+                "(run again, or give each run its own folder)",
+            )
         if path.exists():
             old = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".old", dir=path.parent))
             path.replace(old / path.name)
