@@ -169,3 +169,22 @@ def test_cohort_with_bom_and_crlf_is_read_as_without(tmp_path):
     assert a.members == b.members and a.skipped == b.skipped == ()
     assert b.members[0].stiffness == (100.0, 200.0, 300.0)
     assert dict(b.members[0].subject.lengths) == {"trunk": 0.5}
+
+
+def test_ik_refuses_more_frames_than_its_bound_before_reading_them(tmp_path, spine_markers):
+    """A recording longer than ``MAX_IK_FRAMES`` is refused by its header's NumFrames, before
+    its rows are read or fitted (issue 26: 10^6 frames read for 25 s, then 25 min of fitting)."""
+    from humanbody.constants import MAX_IK_FRAMES
+
+    names, xyz = spine_markers
+    path = _trc(tmp_path / "long.trc", xyz, names)
+    text = path.read_text().splitlines()
+    n = MAX_IK_FRAMES + 1
+    text[2] = "\t".join([*text[2].split("\t")[:2], str(n), *text[2].split("\t")[3:]])
+    path.write_text("\n".join(text) + "\n")  # the rows are not there: the header is enough
+    out = tmp_path / "a.csv"
+    assert_bad_input(
+        run_main(["ik", SPINE, "--markers", path, "-o", out]),
+        f"NumFrames: {n:,} frames; expected at most {MAX_IK_FRAMES:,} in one run",
+    )
+    assert not out.exists()

@@ -398,7 +398,7 @@ def fake_markers(monkeypatch):
     recordings: dict[str, _Markers] = {}
     calls: list[tuple[str, float | None]] = []
 
-    def read_markers(path, *, max_gap_s=None, used=None):
+    def read_markers(path, *, max_gap_s=None, used=None, max_frames=None):
         calls.append((str(path), max_gap_s))
         return recordings[str(path)]
 

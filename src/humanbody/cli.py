@@ -584,11 +584,8 @@ def cmd_ik(args: argparse.Namespace) -> int:
     # Only the set's markers are judged; the frames before the first and after the last in
     # which all of them are recorded are left out (one warning line says which).
     used = marker_set.names
-    data = (
-        read_markers(args.markers, used=used)
-        if args.max_gap is None
-        else read_markers(args.markers, max_gap_s=args.max_gap, used=used)
-    )
+    gap = {} if args.max_gap is None else {"max_gap_s": args.max_gap}
+    data = read_markers(args.markers, used=used, max_frames=defaults.MAX_IK_FRAMES, **gap)
     if args.lab_axes is not None:
         from humanbody.lab_axes import markers_to_world
 
@@ -614,6 +611,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
         data.xyz,
         floating_base=args.floating_base,
         source=str(args.markers),
+        progress=_tty(),
     )
     fitted = result.markers_used > 0
     written = write_angles(result, args.output)
@@ -1306,7 +1304,8 @@ def _parser() -> argparse.ArgumentParser:
         type=Path,
         required=True,
         metavar="FILE.trc|FILE.c3d",
-        help="measured markers (TRC or C3D; extra markers in the file are ignored)",
+        help="measured markers (TRC or C3D; extra markers in the file are ignored; at most "
+        f"{defaults.MAX_IK_FRAMES:,} frames, about 4 min of fitting: split longer recordings)",
     )
     ik.add_argument(
         "--marker-set",

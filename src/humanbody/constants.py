@@ -31,3 +31,7 @@ POPULATION_CHUNK = 10000
 #: Longest marker gap ``ik --max-gap`` / ``read_markers(max_gap_s=)`` may ask to fill [s]: a
 #: spline through a marker's samples says nothing of where it was for longer than this.
 MAX_GAP_LIMIT_S = 10.0
+#: Most frames ``humanbody ik`` fits in one run: about 4 minutes at the ~400 frames/s of its
+#: solver on 2 cores (2,000 frames in 5.1 s, issue 26); a longer recording is refused before the
+#: work, to be split.
+MAX_IK_FRAMES = 100_000

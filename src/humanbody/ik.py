@@ -462,6 +462,7 @@ def solve_ik(
     *,
     floating_base: bool = False,
     source: str = "markers",
+    progress: bool = False,
 ) -> IKResult:
     """Fit the model to measured markers, frame by frame (see the module's docstring).
 
@@ -473,6 +474,7 @@ def solve_ik(
         xyz: (N, M, 3) measured positions [m] (NaN where missing).
         floating_base: Fit the base pose too.
         source: Where the markers came from (for messages).
+        progress: Show a progress bar of the frames fitted (on stderr).
 
     Raises:
         MarkerSetError: A marker of the set is not measured, or its frame is not in the model.
@@ -493,7 +495,9 @@ def solve_ik(
     q_out = np.full((n, nq), np.nan)
     errors = np.full((n, m), np.nan)
     previous, previous_rms = None, 0.0
-    for k in range(n):
+    from tqdm import tqdm
+
+    for k in tqdm(range(n), desc="ik", unit="frame", disable=not progress, leave=False):
         present = np.all(np.isfinite(measured[k]), axis=1)
         if not present.any():
             previous = None

@@ -68,8 +68,12 @@ def read_markers(
     max_gap_s: float = DEFAULT_MAX_GAP_S,
     allow_gaps: bool = False,
     used: Sequence[str] | None = None,
+    max_frames: int | None = None,
 ) -> MarkerData:
     """Read a ``.trc`` or ``.c3d`` marker file, in metres, gaps up to ``max_gap_s`` filled.
+
+    ``max_frames``: refuse a file with more frames (a TRC by its header, before its rows are
+    read).
 
     A gap is a run of frames in which a marker is missing (empty or NaN in a TRC; NaN or a
     negative residual in a C3D); it lasts (missing frames) / rate seconds. Gaps inside the
@@ -111,9 +115,10 @@ def read_markers(
         raise InputFileError(src, "no such file")
     suffix = path.suffix.lower()
     if suffix == ".trc":
-        names, t, xyz, rate = _read_trc(path, src)
+        names, t, xyz, rate = _read_trc(path, src, max_frames)
     elif suffix == ".c3d":
         names, t, xyz, rate = _read_c3d(path, src)
+        _check_frames(src, "POINT", xyz.shape[0], max_frames)
     else:
         raise InputFileError(src, f"marker file type {suffix or '(none)'!r}: expected .trc or .c3d")
     _check_coordinates(src, names, t, xyz)
@@ -247,8 +252,17 @@ def _scale(src: str, field: str, value: object) -> float:
     return UNITS[unit]
 
 
+def _check_frames(src: str, field: str, frames: int, max_frames: int | None) -> None:
+    if max_frames is not None and frames > max_frames:
+        raise MarkerError(
+            src,
+            field,
+            f"{frames:,} frames; expected at most {max_frames:,} in one run (split the recording)",
+        )
+
+
 def _read_trc(
-    path: Path, src: str
+    path: Path, src: str, max_frames: int | None = None
 ) -> tuple[list[str], npt.NDArray[np.float64], npt.NDArray[np.float64], float]:
     """OpenSim's TRC: line 2 names the header fields (DataRate, NumFrames, NumMarkers, Units,
     ...), line 3 gives them, line 4 is ``Frame# Time NAME<tab><tab><tab>...``, line 5 the
@@ -272,6 +286,7 @@ def _read_trc(
         n_markers, n_frames = int(header["NumMarkers"]), int(header["NumFrames"])
     except ValueError as e:
         raise MarkerError(src, "NumMarkers", f"expected whole numbers ({e})") from e
+    _check_frames(src, "NumFrames", n_frames, max_frames)
     if n_markers != len(names):
         raise MarkerError(
             src, "NumMarkers", f"the header says {n_markers}; line 4 names {len(names)} markers"
