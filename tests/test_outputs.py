@@ -372,3 +372,23 @@ def test_full_disk_without_a_file_name_names_the_output(tmp_path, monkeypatch):
         f"humanbody spine-forces: error: -o {out}: No space left on device"
     ]
     assert not out.exists()
+
+
+def test_two_runs_on_one_file_keep_the_first(tmp_path):
+    """An output file that another run wrote after this one checked it is not replaced."""
+    from humanbody.files import OutputError, check_output_file, release_outputs, write_text
+
+    out = tmp_path / "angles.csv"
+    try:
+        check_output_file(out)  # this run starts
+        out.write_text("the other run's result\n")  # another run finishes first
+        with pytest.raises(OutputError, match="written by another run"):
+            write_text(out, "this run's result\n")
+        assert out.read_text() == "the other run's result\n"
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["angles.csv"]
+        check_output_file(out)  # a run that starts now may replace it, twice over
+        write_text(out, "first\n")
+        write_text(out, "second\n")
+        assert out.read_text() == "second\n"
+    finally:
+        release_outputs()

@@ -1834,6 +1834,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status (2 for bad input, 128 + N on signal N)."""
     args = _parser().parse_args(_glue_lab_axes(argv))
     warnings.formatwarning = _one_line_warning
+    from humanbody.files import release_outputs
+
+    release_outputs()
     try:
         with _signals_interrupt():
             return _main(args)
@@ -1847,6 +1850,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 128 + signum
+    finally:
+        release_outputs()
 
 
 def _main(args: argparse.Namespace) -> int:

@@ -95,6 +95,42 @@ def _held_inputs(folder: Path, inputs: Sequence[str | Path]) -> str | None:
     return None
 
 
+#: The output files a command checked at its start, with what was at each path then: a file
+#: that another run wrote there meanwhile is not replaced (``_unchanged``).
+_claimed: dict[Path, tuple[str, tuple[int, int, int] | None]] = {}
+
+
+def _file_state(path: Path) -> tuple[int, int, int] | None:
+    try:
+        st = path.stat()
+    except OSError:
+        return None
+    return (st.st_dev, st.st_ino, st.st_mtime_ns)
+
+
+def release_outputs() -> None:
+    """Forget the outputs claimed by :func:`check_output_file` (the end of a command)."""
+    _claimed.clear()
+
+
+def _unchanged(target: Path) -> None:
+    """Refuse to replace a claimed output that another run wrote since it was claimed."""
+    key = target.absolute()
+    if key in _claimed and _file_state(target) != _claimed[key][1]:
+        raise OutputError(
+            _claimed[key][0],
+            target,
+            "was written by another run while this one ran; this run's output was not kept "
+            "(run again, or give each run its own output)",
+        )
+
+
+def _written(target: Path) -> None:
+    key = target.absolute()
+    if key in _claimed:  # this run's own file now: a second write of it is fine
+        _claimed[key] = (_claimed[key][0], _file_state(target))
+
+
 def check_output_file(
     path: str | Path, *, flag: str = "-o", inputs: Sequence[str | Path] = ()
 ) -> Path:
@@ -121,6 +157,7 @@ def check_output_file(
         raise OutputError(flag, path, f"folder {parent} does not exist")
     if not os.access(parent, os.W_OK | os.X_OK):
         raise OutputError(flag, path, f"folder {parent} is not writable")
+    _claimed[path.absolute()] = (flag, _file_state(path))
     return path
 
 
@@ -261,7 +298,9 @@ def _replacing(
         with fh:
             yield fh
         interrupts.check()
+        _unchanged(target)
         os.replace(tmp, target)
+        _written(target)
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
@@ -343,6 +382,8 @@ def write_texts(items: Sequence[tuple[str | Path, str]]) -> list[Path]:
 def _swap_in(pairs: Sequence[tuple[Path, Path]]) -> None:
     """Rename each temporary over its target, all or (rolled back) none."""
     interrupts.check()
+    for _, target in pairs:
+        _unchanged(target)
     done: list[tuple[Path, Path | None]] = []  # (target, its previous file moved aside)
     aside: list[Path] = []  # the private folders holding previous files
     try:
@@ -362,6 +403,7 @@ def _swap_in(pairs: Sequence[tuple[Path, Path]]) -> None:
                     os.replace(saved, target)
                 raise
             done.append((target, saved))
+            _written(target)
     except BaseException:
         for target, saved in reversed(done):
             with contextlib.suppress(OSError):
