@@ -47,15 +47,12 @@ def _opensim(robot, tmp_path, markers=()):
 
 
 def _speed_index(model, state):
-    """Coordinate name -> index in the state's u (set one speed, see which u moves)."""
-    out = {}
+    """Coordinate name -> index in the state's u, for every coordinate of the model."""
+    from humanbody.checks import opensim_speed_index
+
     coords = model.getCoordinateSet()
-    for i in range(coords.getSize()):
-        state.updU().setToZero()
-        coords.get(i).setSpeedValue(state, 1.0)
-        out[coords.get(i).getName()] = int(np.argmax(np.abs(state.getU().to_numpy())))
-    state.updU().setToZero()
-    return out
+    names = [coords.get(i).getName() for i in range(coords.getSize())]
+    return opensim_speed_index(model, state, names)
 
 
 def _set(robot, model, state, q, v):

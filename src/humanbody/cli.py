@@ -1014,13 +1014,11 @@ def cmd_view(args: argparse.Namespace) -> int:
         print(f"wrote {args.html}")
         return 0
 
-    # SIGTERM and SIGHUP stop the live viewer as Ctrl-C does: the server is stopped, not orphaned.
-    def interrupt(signum: int, frame: object) -> None:
-        raise KeyboardInterrupt
-
-    stops = [getattr(signal, n) for n in ("SIGTERM", "SIGHUP") if hasattr(signal, n)]
+    # Ctrl-C, SIGTERM and SIGHUP stop the live viewer (main() turns them into KeyboardInterrupt):
+    # the server is stopped, not orphaned, and a second signal does not interrupt that.
+    stops = [getattr(signal, n) for n in _STOPS]
     main_thread = threading.current_thread() is threading.main_thread()
-    saved = {s: signal.signal(s, interrupt) for s in stops} if main_thread else {}
+    saved = {s: signal.getsignal(s) for s in stops} if main_thread else {}
     scene = None
     try:
         scene = show(robot, host=host, package_dirs=args.package_dir or ())
