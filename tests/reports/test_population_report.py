@@ -197,7 +197,7 @@ def test_figures_show_every_subject(dataset, monkeypatch):
     _, out = dataset
     cols = pr.read_dataset(out)
     counts = {s: int(np.sum(cols["sex"] == s)) for s in ("female", "male")}
-    fig = pr.distribution_figure(cols)
+    fig = pr.distribution_figure(pr.scan_columns(cols))
     legend = [t.get_text() for t in fig.legends[0].get_texts()]
     assert legend == [f"{s} (n = {n})" for s, n in counts.items()]
     assert style.caption_of(fig).startswith(f"Every one of the {N} subjects counted")
@@ -256,13 +256,16 @@ def test_above_the_report_sample_the_statistics_stay_exact_and_the_rest_is_sampl
     again, _ = pr.read_sample(copy)
     np.testing.assert_array_equal(again["subject"], sample["subject"])  # seeded
     everyone = pr.everyone_statistics(copy)
-    assert len(everyone.columns["sex"]) == N
-    for row in everyone.percentiles:
+    assert everyone.n == N
+    assert {s: g.n for s, g in everyone.groups.items()} == {
+        "all": N, **{s: int(np.sum(cols["sex"] == s)) for s in ("female", "male")}
+    }
+    for row in pr.percentile_rows(everyone):
         x = cols[row[0]] if row[2] == "all" else cols[row[0]][cols["sex"] == row[2]]
         expect = [x.min(), *np.percentile(x, pr.PERCENTILES), x.max()]
-        np.testing.assert_allclose(row[4:], expect, rtol=1e-12)
+        np.testing.assert_array_max_ulp(np.array(row[4:]), np.array(expect), maxulp=1)
         assert row[3] == len(x)
-    for name, (r_h, r_m) in everyone.correlations.items():
+    for name, (r_h, r_m) in pr.scan_correlations(everyone).items():
         np.testing.assert_allclose(r_h, np.corrcoef(cols[name], cols["height_m"])[0, 1])
         np.testing.assert_allclose(r_m, np.corrcoef(cols[name], cols["mass_kg"])[0, 1])
     files = pr.write_population_report(copy, repeats=2, parallel=False)
@@ -274,7 +277,7 @@ def test_above_the_report_sample_the_statistics_stay_exact_and_the_rest_is_sampl
     assert "over a random sample of 550 subjects (the points are its first 550)" in text
     assert f"Trained and tested on a random sample of 550 of the {N} subjects" in text
     assert f"tested on {round(0.2 * 550)} held out" in text
-    fig = pr.extremes_figure(sample, "height_m", n=N, r=everyone.correlations)
+    fig = pr.extremes_figure(sample, "height_m", n=N, r=pr.scan_correlations(everyone))
     ax = next(a for a in fig.axes if a.get_ylabel() == style.label("F2_min"))
     assert ax.get_title() == f"r = {np.corrcoef(cols['height_m'], cols['F2_min'])[0, 1]:.3f}"
     female = sample["sex"] == "female"

@@ -1,8 +1,9 @@
 """The summary of a ``population`` dataset: distributions, correlations, the extremes'
 percentiles, figures, and the chapter-2.6 surrogate trained at scale.
 
-Everything is read back from the written Parquet dataset (``pyarrow.dataset``, one column at a
-time), so the report describes what is on disk. It goes to ``OUT/_report/``: a ``report.md``
+Everything is read back from the written Parquet dataset, one file at a time (exact statistics:
+``workflows.dataset_scan``; a seeded sample for the figures and the surrogate: ``read_sample``),
+so the report describes what is on disk. It goes to ``OUT/_report/``: a ``report.md``
 beside the Parquet parts would be taken for one by dataset readers, which skip names that
 start with ``_`` or ``.``.
 """
@@ -10,7 +11,6 @@ start with ``_`` or ``.``.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +23,17 @@ from humanbody.reports import style
 from humanbody.spine.population import EXTREME_COLUMNS
 from humanbody.spine.surrogate_scale import ScaleReport
 from humanbody.spine.targets import TARGETS
+from humanbody.workflows.dataset_scan import (
+    ALL,
+    QUANTILES,
+    DatasetScan,
+    dataset_files,
+    histogram_bins,
+    memory_parts,
+    parquet_parts,
+    scan_dataset,
+    scan_parts,
+)
 from humanbody.workflows.population import PERCENTILES
 
 #: The report's folder inside the dataset folder (dataset readers skip a leading underscore).
@@ -90,95 +101,66 @@ def read_sample(
     """A seeded random sample of at most ``size`` (default ``REPORT_SAMPLE``) subjects of a
     ``population`` dataset, every column, rows in subject order; and the dataset's size.
 
-    The subjects are drawn by number without replacement (``numpy.random.default_rng(seed)``,
-    default ``SCATTER_SEED``, over the sorted subject numbers) and read with a filter, so the
-    memory is the sample's and one subject column's; a dataset no larger than ``size`` is read
-    whole.
+    The rows are drawn by position without replacement (``numpy.random.default_rng(seed)``,
+    default ``SCATTER_SEED``, over the rows of the dataset's files in sorted order, each
+    file's row count from its footer), then read file by file, so that the memory is the
+    sample's and one file's; a dataset no larger than ``size`` is read whole.
     """
-    import pyarrow as pa
-    import pyarrow.compute as pc
+    import pyarrow.parquet as pq
 
-    data = _dataset(folder)
-    subjects = np.sort(data.to_table(columns=["subject"]).column(0).to_numpy())
+    parts = parquet_parts(dataset_files(folder))
+    rows = [pq.ParquetFile(p.path).metadata.num_rows for p in parts]
+    n = int(sum(rows))
     size = REPORT_SAMPLE if size is None else size
-    if len(subjects) <= size:
-        return _numpy_columns(data.to_table()), len(subjects)
-    rng = np.random.default_rng(SCATTER_SEED if seed is None else seed)
-    chosen = np.sort(rng.choice(subjects, size, replace=False))
-    table = data.to_table(filter=pc.field("subject").isin(pa.array(chosen)))
-    return _numpy_columns(table), len(subjects)
+    chosen = None
+    if n > size:
+        rng = np.random.default_rng(SCATTER_SEED if seed is None else seed)
+        chosen = np.sort(rng.choice(n, size, replace=False))
+    pieces: list[dict[str, npt.NDArray]] = []
+    start = 0
+    for part, k in zip(parts, rows, strict=True):
+        take = None if chosen is None else chosen[(chosen >= start) & (chosen < start + k)] - start
+        start += k
+        if take is not None and not len(take):
+            continue
+        table = pq.ParquetFile(part.path).read()
+        cols = {name: table.column(name).to_numpy() for name in table.schema.names}
+        if take is not None:
+            cols = {name: v[take] for name, v in cols.items()}
+        cols["sex"] = np.full(len(cols["subject"]), part.label)
+        pieces.append(cols)
+    if not pieces:
+        raise ValueError(f"{folder}: no rows in the dataset")
+    merged = {name: np.concatenate([p[name] for p in pieces]) for name in pieces[0]}
+    order = np.argsort(merged["subject"], kind="stable")
+    return {name: v[order] for name, v in merged.items()}, n
 
 
-@dataclass(frozen=True)
-class Everyone:
-    """What the report takes from every subject (``everyone_statistics``).
-
-    Attributes:
-        columns: ``sex``, ``height_m`` and ``mass_kg`` of every subject (in the dataset's
-            order), for the histograms and the distributions' table.
-        percentiles: ``percentile_rows`` of every extreme.
-        correlations: ``correlations`` of every extreme.
-    """
-
-    columns: dict[str, npt.NDArray]
-    percentiles: list[list[object]]
-    correlations: dict[str, tuple[float, float]]
+def everyone_statistics(folder: str | Path) -> DatasetScan:
+    """Counts, means, standard deviations, percentiles, Pearson's r and the histograms of
+    height and mass over every subject of a ``population`` dataset, overall and by sex, read
+    one file at a time (``workflows.dataset_scan.scan_dataset``: exact, memory flat in the
+    number of subjects; the answer ``_summary.json`` was computed from, when it was)."""
+    return scan_dataset(dataset_files(folder), EXTREME_COLUMNS)
 
 
-def everyone_statistics(folder: str | Path) -> Everyone:
-    """Counts, percentiles and correlations over every subject, read one extreme at a time:
-    the driver holds sex (as text), height and mass (40 B a subject), their centred copies
-    and one extreme with its per-sex copies (about 40 B more), not the dataset's 12 extremes.
+def percentile_rows(scan: DatasetScan) -> list[list[object]]:
+    """One row per extreme and sex ("all", then each sex): n, min, the percentiles, max."""
+    return [
+        [name, _unit(name), label, g.n, *map(float, g.quantiles[name])]
+        for name in EXTREME_COLUMNS
+        for label, g in scan.groups.items()
+    ]
 
-    The same numbers as ``percentile_rows`` and ``correlations`` on the whole dataset: min and
-    max are the 0th and 100th percentiles, and r = sum(x (h - mean h)) / sqrt(sum((x - mean
-    x)^2) sum((h - mean h)^2)) as ``np.corrcoef``'s, to rounding.
-    """
-    data = _dataset(folder)
-    base = data.to_table(columns=["sex", "height_m", "mass_kg"])
-    columns = {name: _numpy(base.column(name)) for name in base.schema.names}
-    del base
-    groups = [("all", None)] + [(s, columns["sex"] == s) for s in _sexes(columns)]
-    centred = []
-    for name in ("height_m", "mass_kg"):
-        c = columns[name] - columns[name].mean()
-        centred.append((c, float(np.dot(c, c))))
-    q = (0.0, *PERCENTILES, 100.0)
-    prc: list[list[object]] = []
-    corr: dict[str, tuple[float, float]] = {}
-    for name in EXTREME_COLUMNS:
-        x = data.to_table(columns=[name]).column(0).to_numpy()
-        d = x - x.mean()
-        sxx = float(np.dot(d, d))
-        del d
-        corr[name] = tuple(  # type: ignore[assignment]
-            float(np.dot(x, c) / np.sqrt(sxx * scc)) if sxx > 0 and scc > 0 else float("nan")
-            for c, scc in centred
-        )
-        for label, where in groups:
-            part = x.copy() if where is None else x[where]
-            v = np.percentile(part, q, overwrite_input=True)
-            prc.append([name, _unit(name), label, len(part), v[0], *v[1:-1], v[-1]])
-    return Everyone(columns, prc, corr)
+
+def scan_correlations(scan: DatasetScan) -> dict[str, tuple[float, float]]:
+    """Pearson r of each extreme with (height, mass), over all subjects of ``scan``."""
+    everyone = scan.groups[ALL]
+    return {name: (everyone.r(name, 0), everyone.r(name, 1)) for name in EXTREME_COLUMNS}
 
 
 def _unit(name: str) -> str:
     return "N m" if name.startswith("tau") else "N"
-
-
-def percentile_rows(columns: dict[str, npt.NDArray]) -> list[list[object]]:
-    """One row per extreme and sex ("all", then each sex): min, the percentiles, max."""
-    rows: list[list[object]] = []
-    groups = [("all", np.ones(len(columns["sex"]), bool))] + [
-        (s, columns["sex"] == s) for s in np.unique(columns["sex"])
-    ]
-    for name in EXTREME_COLUMNS:
-        for label, where in groups:
-            x = columns[name][where]
-            rows.append(
-                [name, _unit(name), label, len(x), x.min(), *np.percentile(x, PERCENTILES), x.max()]
-            )
-    return rows
 
 
 def correlations(columns: dict[str, npt.NDArray]) -> dict[str, tuple[float, float]]:
@@ -230,34 +212,34 @@ def _sexes(columns: dict[str, npt.NDArray]) -> list[str]:
     return [str(s) for s in np.unique(columns["sex"])]
 
 
-def distribution_caption(columns: dict[str, npt.NDArray]) -> str:
+def distribution_caption(scan: DatasetScan) -> str:
     """The caption of ``distributions.png``."""
-    counts = ", ".join(f"{s} {int((columns['sex'] == s).sum()):,}" for s in _sexes(columns))
+    counts = ", ".join(f"{s} {scan.groups[s].n:,}" for s in scan.labels)
     return (
-        f"Every one of the {len(columns['sex']):,} subjects counted ({counts}); "
+        f"Every one of the {scan.n:,} subjects counted ({counts}); "
         "common bins across the sexes, each sex's histogram filled and outlined in its own line "
         "style, so both stay visible where they overlap"
     )
 
 
-def distribution_figure(columns: dict[str, npt.NDArray]) -> Figure:
-    """Histograms of height and mass by sex (every subject; common bins across sexes)."""
+def distribution_figure(scan: DatasetScan) -> Figure:
+    """Histograms of height and mass by sex (every subject counted, ``everyone_statistics``
+    or ``scan_columns``; common bins across sexes)."""
     fig = style.figure(10, 4.4)
     for ax, name in zip(fig.subplots(1, 2), ("height_m", "mass_kg"), strict=True):
-        x = columns[name]
-        bins = np.histogram_bin_edges(x, bins=min(60, max(10, int(np.sqrt(len(x))))))
-        for sex in _sexes(columns):
-            part = x[columns["sex"] == sex]
+        edges, counts = scan.histograms[name]
+        for sex in scan.labels:
             look = _sex_style(sex)
-            ax.hist(part, bins=bins, histtype="stepfilled", alpha=0.25, color=look["color"])
+            # each bin's count as the weight of one value inside it: numpy's histogram again
+            kwargs = {"bins": edges, "weights": counts[sex], "color": look["color"]}
+            ax.hist(edges[:-1], histtype="stepfilled", alpha=0.25, **kwargs)
             ax.hist(
-                part,
-                bins=bins,
+                edges[:-1],
                 histtype="step",
                 lw=1.6,
-                color=look["color"],
                 linestyle=look["linestyle"],
-                label=f"{sex} (n = {len(part):,})",
+                label=f"{sex} (n = {scan.groups[sex].n:,})",
+                **kwargs,
             )
         key = _AGAINST[name]
         ax.set_xlabel(style.label(key))
@@ -265,8 +247,19 @@ def distribution_figure(columns: dict[str, npt.NDArray]) -> Figure:
         style.title(ax, f"{key.replace('mass', 'body mass').capitalize()} by sex")
         style.grid(ax)
     style.legend_outside(fig)
-    style.caption(fig, distribution_caption(columns))
+    style.caption(fig, distribution_caption(scan))
     return fig
+
+
+def scan_columns(columns: dict[str, npt.NDArray]) -> DatasetScan:
+    """``everyone_statistics`` of a population held in memory (``sex``, ``height_m``,
+    ``mass_kg`` and the extremes)."""
+    return scan_parts(
+        memory_parts(columns),
+        EXTREME_COLUMNS,
+        histograms=("height_m", "mass_kg"),
+        bins=histogram_bins,
+    )
 
 
 def extremes_caption(columns: dict[str, npt.NDArray], n: int | None = None) -> str:
@@ -555,25 +548,26 @@ def _run_info(out: Path, run: object | None) -> dict:
 
 
 def _write_tables(
-    everyone: Everyone, sample: dict[str, npt.NDArray], n: int, folder: Path
+    scan: DatasetScan, sample: dict[str, npt.NDArray], n: int, folder: Path
 ) -> list[Path]:
     """The three figures, ``extreme_percentiles.csv`` and ``correlations.csv`` of a dataset of
-    ``n`` subjects: ``everyone``'s statistics, the extremes' figures drawn from ``sample``."""
-    files = [save_figure(distribution_figure(everyone.columns), folder / "distributions.png")]
+    ``n`` subjects: ``scan``'s statistics, the extremes' figures drawn from ``sample``."""
+    files = [save_figure(distribution_figure(scan), folder / "distributions.png")]
+    r = scan_correlations(scan)
     for against in ("height_m", "mass_kg"):
-        fig = extremes_figure(sample, against, n=n, r=everyone.correlations)
+        fig = extremes_figure(sample, against, n=n, r=r)
         files.append(save_figure(fig, folder / f"extremes_vs_{against.split('_')[0]}.png"))
     return [
         *files,
         write_rows(
             folder / "extreme_percentiles.csv",
             ["quantity", "unit", "sex", "n", "min", *(f"p{p}" for p in PERCENTILES), "max"],
-            everyone.percentiles,
+            percentile_rows(scan),
         ),
         write_rows(
             folder / "correlations.csv",
             ["quantity", "r_height", "r_mass"],
-            [[k, v[0], v[1]] for k, v in everyone.correlations.items()],
+            [[k, v[0], v[1]] for k, v in r.items()],
         ),
     ]
 
@@ -581,9 +575,7 @@ def _write_tables(
 def write_tables(columns: dict[str, npt.NDArray], folder: Path) -> list[Path]:
     """The report's figures and CSVs of a population held in memory (every subject drawn
     and counted: no sample), as ``write_population_report`` writes them of a dataset."""
-    keep = {k: columns[k] for k in ("sex", "height_m", "mass_kg")}
-    everyone = Everyone(keep, percentile_rows(columns), correlations(columns))
-    return _write_tables(everyone, columns, len(columns["sex"]), folder)
+    return _write_tables(scan_columns(columns), columns, len(columns["sex"]), folder)
 
 
 def _heading_lines(n: int, info: dict) -> list[str]:
@@ -613,29 +605,30 @@ def _heading_lines(n: int, info: dict) -> list[str]:
     return lines
 
 
-def _distribution_rows(columns: dict[str, npt.NDArray]) -> list[list[object]]:
+def _distribution_rows(scan: DatasetScan) -> list[list[object]]:
     """Per sex: n, height and mass (mean ± SD, p1-p99) and their correlation."""
+    p1, p99 = QUANTILES.index(1.0), QUANTILES.index(99.0)
     rows: list[list[object]] = []
-    for sex in np.unique(columns["sex"]):
-        w = columns["sex"] == sex
-        h, m = columns["height_m"][w], columns["mass_kg"][w]
+    for sex in scan.labels:
+        g = scan.groups[sex]
+        h, m = g.quantiles["height_m"], g.quantiles["mass_kg"]
         rows.append(
             [
                 sex,
-                f"{w.sum():,}",
-                f"{h.mean():.4f} ± {h.std(ddof=1):.4f}",
-                f"{np.percentile(h, 1):.3f}-{np.percentile(h, 99):.3f}",
-                f"{m.mean():.2f} ± {m.std(ddof=1):.2f}",
-                f"{np.percentile(m, 1):.1f}-{np.percentile(m, 99):.1f}",
-                f"{np.corrcoef(h, m)[0, 1]:.3f}",
+                f"{g.n:,}",
+                f"{g.mean['height_m']:.4f} ± {g.std('height_m'):.4f}",
+                f"{h[p1]:.3f}-{h[p99]:.3f}",
+                f"{g.mean['mass_kg']:.2f} ± {g.std('mass_kg'):.2f}",
+                f"{m[p1]:.1f}-{m[p99]:.1f}",
+                f"{g.r('mass_kg', 0):.3f}",
             ]
         )
     return rows
 
 
-def _statistics_lines(everyone: Everyone, sample: dict[str, npt.NDArray], n: int) -> list[str]:
+def _statistics_lines(scan: DatasetScan, sample: dict[str, npt.NDArray], n: int) -> list[str]:
     """The sections Distributions, Correlations and Extremes' percentiles."""
-    columns, prc, corr = everyone.columns, everyone.percentiles, everyone.correlations
+    prc, corr = percentile_rows(scan), scan_correlations(scan)
     return [
         "",
         "## Distributions",
@@ -650,12 +643,12 @@ def _statistics_lines(everyone: Everyone, sample: dict[str, npt.NDArray], n: int
                 "mass p1-p99 [kg]",
                 "r(height, mass)",
             ],
-            _distribution_rows(columns),
+            _distribution_rows(scan),
         ),
         "",
         "![distributions](distributions.png)",
         "",
-        f"*{distribution_caption(columns)}.*",
+        f"*{distribution_caption(scan)}.*",
         "",
         "## Correlations",
         "",
@@ -758,9 +751,9 @@ def write_population_report(
     repeats = DEFAULT_REPEATS if repeats is None else repeats
     aside = Aside(sample, seed, repeats) if surrogate and parallel else None
     try:
-        everyone = everyone_statistics(out)
-        files = _write_tables(everyone, sample, n, folder)
-        lines = _heading_lines(n, info) + _statistics_lines(everyone, sample, n)
+        scan = everyone_statistics(out)
+        files = _write_tables(scan, sample, n, folder)
+        lines = _heading_lines(n, info) + _statistics_lines(scan, sample, n)
         if surrogate:
             report = aside.result() if aside is not None else None
             if report is None:

@@ -223,76 +223,26 @@ def probe_scheduler(address: str, timeout: float | None = None) -> None:
         raise not_dask("its first message is not a Dask handshake")
 
 
-def _column_summary(out: dict, name: str, x: np.ndarray, height, mass) -> None:
-    out["percentiles"][name] = {
-        f"p{p}": float(v) for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES), strict=True)
-    }
-    for key, y in (("correlation_height", height), ("correlation_mass", mass)):
-        ok = np.std(x) > 0 and np.std(y) > 0
-        out[key][name] = float(np.corrcoef(x, y)[0, 1]) if ok else float("nan")
-
-
-def summarise(columns: dict[str, np.ndarray]) -> dict:
-    """Percentiles of every extreme, and its correlation with height and mass."""
-    out: dict = {"percentiles": {}, "correlation_height": {}, "correlation_mass": {}}
-    for name in EXTREME_COLUMNS:
-        _column_summary(out, name, columns[name], columns["height_m"], columns["mass_kg"])
-    return out
-
-
-#: Rows per slice of the read-back statistics (keeps their temporaries small).
-_SLICE = 65536
-
-
-def _sum_sq(x: np.ndarray, centre: float) -> float:
-    return float(sum(np.sum((x[i : i + _SLICE] - centre) ** 2) for i in range(0, len(x), _SLICE)))
-
-
 def summarise_dataset(parts: list[Path], summarised: Sequence[str] = EXTREME_COLUMNS) -> dict:
-    """``summarise`` of the Parquet files ``parts``, read back one column at a time.
+    """The percentiles of each column of ``summarised`` over the Parquet files ``parts``, and
+    its Pearson r with height and mass: ``workflows.dataset_scan.scan_dataset``, which reads
+    one part at a time (the driver's memory does not grow with the population) and keeps its
+    answer for the report that follows."""
+    from humanbody.workflows.dataset_scan import QUANTILES, scan_dataset
 
-    The driver holds three float64 columns of the population at a time (height and mass,
-    centred, and one extreme: 24 B a subject, 24 MB at 1,000,000 subjects, and the extreme's
-    Arrow buffer while it is read), never the chunks' results. Percentiles are
-    ``np.percentile``'s (in place); correlations are sum(x (h - mean h)) /
-    sqrt(sum((x - mean x)^2) sum((h - mean h)^2)), summed in slices (no BLAS: a BLAS thread
-    pool spin-waits on a loaded machine).
-    ``parts`` are read in the order given (sorted paths make the sums independent of the order
-    the chunks finished in).
-    """
-    import pyarrow.dataset as ds
-
-    data = ds.dataset([str(p) for p in parts], format="parquet")  # rows in the order of parts
-    n = data.count_rows()
-
-    def column(name: str) -> np.ndarray:
-        out, at = np.empty(n), 0
-        for batch in data.to_batches(columns=[name], use_threads=False):
-            out[at : at + batch.num_rows] = batch.column(0).to_numpy()
-            at += batch.num_rows
-        return out
-
-    centred = {}
-    for key, name in (("correlation_height", "height_m"), ("correlation_mass", "mass_kg")):
-        y = column(name)
-        y -= y.mean()
-        centred[key] = (y, _sum_sq(y, 0.0))
-    out: dict = {"percentiles": {}, "correlation_height": {}, "correlation_mass": {}}
-    for name in summarised:
-        x = column(name)
-        sxx = _sum_sq(x, float(x.mean()))
-        for key, (y, syy) in centred.items():
-            # sum(y) = 0, so sum(x y) = sum((x - mean x) y)
-            sxy = float(
-                sum(np.sum(x[i : i + _SLICE] * y[i : i + _SLICE]) for i in range(0, n, _SLICE))
-            )
-            ok = sxx > 0 and syy > 0
-            out[key][name] = sxy / math.sqrt(sxx * syy) if ok else float("nan")
-        values = np.percentile(x, PERCENTILES, overwrite_input=True)
-        out["percentiles"][name] = {
-            f"p{p}": float(v) for p, v in zip(PERCENTILES, values, strict=True)
-        }
-    return out
+    everyone = scan_dataset(parts, summarised).groups["all"]
+    at = [QUANTILES.index(float(p)) for p in PERCENTILES]
+    return {
+        "percentiles": {
+            name: {
+                f"p{p}": float(everyone.quantiles[name][i])
+                for p, i in zip(PERCENTILES, at, strict=True)
+            }
+            for name in summarised
+        },
+        "correlation_height": {name: everyone.r(name, 0) for name in summarised},
+        "correlation_mass": {name: everyone.r(name, 1) for name in summarised},
+    }
 
 
 def _draw_and_run(task: Callable[..., dict], plan: PopulationPlan, a: int, b: int) -> dict:
