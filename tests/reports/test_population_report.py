@@ -236,7 +236,7 @@ def test_above_the_report_sample_the_statistics_stay_exact_and_the_rest_is_sampl
     """With REPORT_SAMPLE below the dataset's size: the percentiles, correlations, counts and
     histograms are still numpy's over every subject (read independently with pyarrow.parquet);
     the binned medians, scatters and the surrogate come from a seeded sample of subjects, drawn
-    by number and read with all their columns, whose size the captions and report state."""
+    by row and read with all their columns, whose size the captions and report state."""
     from humanbody.reports import population as pr
     from humanbody.reports import style
     from humanbody.workflows.spine import columns_surrogate

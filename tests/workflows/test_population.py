@@ -424,7 +424,7 @@ def test_population_states_each_stage_on_stderr(cluster, tmp_path, capsys, monke
 
     from humanbody.reports import population as population_report
 
-    monkeypatch.setattr(population_report, "write_population_report", lambda folder: [])
+    monkeypatch.setattr(population_report, "write_population_report", lambda folder, **_: [])
     out = tmp_path / "pop.parquet"
     argv = ["--n", 30, "--chunk", 10, "--scheduler", cluster.scheduler_address, "-o", out]
     status, stdout, err = _population_main(capsys, argv)

@@ -107,7 +107,11 @@ def cmd_population(args: argparse.Namespace) -> int:
         from humanbody.reports.impact_population import write_impact_population_report
         from humanbody.reports.population import write_population_report
 
-        files = write_population_report(folder) if spine else write_impact_population_report(folder)
+        files = (
+            write_population_report(folder, aside=aside)
+            if spine
+            else write_impact_population_report(folder)
+        )
         stage(f"wrote the summary report in {time.perf_counter() - start:.1f} s")
         return files
 
@@ -124,19 +128,28 @@ def cmd_population(args: argparse.Namespace) -> int:
             "schema": COLUMNS,
             "summarised": SUMMARY_COLUMNS,
         }
-    run = run_population(
-        population,
-        args.output,
-        scheduler=args.scheduler,
-        workers=args.workers,
-        chunk=args.chunk,
-        overwrite=args.overwrite,
-        # inside the dataset before it is moved into place
-        finish=None if args.no_report else report,
-        stage=stage,
-        progress=_output.tty(),
-        **analysis,
-    )
+    aside = None
+    if spine and not args.no_report:  # imports scikit-learn while the cluster starts and runs
+        from humanbody.reports._surrogate_aside import Aside
+
+        aside = Aside()
+    try:
+        run = run_population(
+            population,
+            args.output,
+            scheduler=args.scheduler,
+            workers=args.workers,
+            chunk=args.chunk,
+            overwrite=args.overwrite,
+            # inside the dataset before it is moved into place
+            finish=None if args.no_report else report,
+            stage=stage,
+            progress=_output.tty(),
+            **analysis,
+        )
+    finally:
+        if aside is not None:
+            aside.close()
     print(
         f"{run.written} of {run.n} subjects analysed on {run.workers} Dask worker(s) in "
         f"{run.seconds:.3g} s ({run.written / run.seconds:.4g} subjects/s); wrote "

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import numpy.typing as npt
@@ -35,6 +35,9 @@ from humanbody.workflows.dataset_scan import (
     scan_parts,
 )
 from humanbody.workflows.population import PERCENTILES
+
+if TYPE_CHECKING:
+    from humanbody.reports._surrogate_aside import Aside
 
 #: The report's folder inside the dataset folder (dataset readers skip a leading underscore).
 REPORT_DIR = "_report"
@@ -711,18 +714,19 @@ def write_population_report(
     seed: int = 0,
     repeats: int | None = None,
     parallel: bool = True,
+    aside: Aside | None = None,
 ) -> list[Path]:
     """Read the dataset in ``out``; write ``out/_report/`` (report.md, figures, CSVs).
 
-    Counts, histograms, percentiles and correlations are over every subject, read one column
-    at a time (``everyone_statistics``); the extremes' scatters and binned medians and the
-    surrogate at scale are computed on the report's sample (``read_sample``, at most
-    ``REPORT_SAMPLE`` subjects), so that the report's time does not grow with the population
-    but for those statistics (about 1.5 s a million subjects here) and its memory is about
-    140 B a subject at its peak (302 MB at 10^5, 432 MB at 10^6 subjects,
-    the command's process). The surrogate is trained in a process of its own (``parallel``, the
-    default; ``reports._surrogate_aside.Aside``) while this one draws the figures: the same
-    numbers as in-process (the fits are seeded and single-threaded). (Handing it to the run's
+    Counts, histograms, percentiles and correlations are over every subject, exact, read one
+    file at a time (``everyone_statistics``; within ``population`` the pass ``_summary.json``
+    was computed from, kept); the extremes' scatters and binned medians and the surrogate at
+    scale are computed on the report's sample (``read_sample``, at most ``REPORT_SAMPLE``
+    subjects), so that the report's time does not grow with the population but for those
+    statistics (about 1 s a million subjects here) and its memory not at all. The surrogate is
+    trained in a process of its own (``parallel``, the default; ``reports._surrogate_aside.
+    Aside``) while this one draws the figures: the same numbers as in-process (the fits are
+    seeded and single-threaded). (Handing it to the run's
     Dask workers saved under 10 % on 2 cores: a worker's event loop shares its GIL.)
 
     Args:
@@ -733,6 +737,8 @@ def write_population_report(
         seed: Seed of the surrogate's split and networks.
         repeats: Draws for the 11/5 protocol (default ``surrogate_scale.DEFAULT_REPEATS``).
         parallel: Train the surrogate in a process of its own while the figures are drawn.
+        aside: That process, started earlier (``population`` starts it before the run, so that
+            it imports scikit-learn while the workers compute); closed here in any case.
 
     Returns:
         The paths written, ``report.md`` last.
@@ -743,14 +749,16 @@ def write_population_report(
 
     out = Path(out)
     folder = out / REPORT_DIR
-    folder.mkdir(exist_ok=True)
-    sample, n = read_sample(out)
-    info = _run_info(out, run)
-    if surrogate is None:
-        surrogate = n >= SURROGATE_MIN_N
-    repeats = DEFAULT_REPEATS if repeats is None else repeats
-    aside = Aside(sample, seed, repeats) if surrogate and parallel else None
     try:
+        folder.mkdir(exist_ok=True)
+        sample, n = read_sample(out)
+        info = _run_info(out, run)
+        if surrogate is None:
+            surrogate = n >= SURROGATE_MIN_N
+        repeats = DEFAULT_REPEATS if repeats is None else repeats
+        if surrogate and parallel:
+            aside = aside or Aside()
+            aside.start(sample, seed, repeats)
         scan = everyone_statistics(out)
         files = _write_tables(scan, sample, n, folder)
         lines = _heading_lines(n, info) + _statistics_lines(scan, sample, n)
