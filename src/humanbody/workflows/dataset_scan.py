@@ -217,150 +217,29 @@ def scan_parts(
 
 
 def _scan(parts, columns, against, histograms, bins, pool, threads) -> DatasetScan:
-    names = list(dict.fromkeys([*columns, *against]))
-    ih, im = names.index(against[0]), names.index(against[1])
-    k = len(names)
-    labels = sorted({p.label for p in parts} - {ALL})
-    members = {ALL: [*labels, ALL], **{g: [g] for g in labels}}
-
-    def targets(part: Part) -> tuple[str, ...]:
-        return (ALL,) if part.label == ALL else (ALL, part.label)
-
-    # the locating bins' span: the parts' declared bounds, or a pass for them
-    declared = list(_in_order(pool, lambda p: p.bounds(names), parts, threads))
-    if any(b is None for b in declared):
-        declared = list(_in_order(pool, _quiet(lambda p: _bounds(p.read(names))), parts, threads))
-    span_lo = np.min([b[0] for b in declared], axis=0, initial=np.inf)
-    span_hi = np.max([b[1] for b in declared], axis=0, initial=-np.inf)
-    spans = np.isfinite(span_lo) & np.isfinite(span_hi) & (span_hi > span_lo)
-    scale = np.where(spans, BINS / np.where(spans, span_hi - span_lo, 1.0), 0.0)
-    base = np.where(spans, span_lo, 0.0)
-    offsets = (np.arange(k) * BINS)[:, None]
-
-    # pass 1: moments, minima, maxima, finiteness and the locating counts of each part
-    @_quiet
-    def first(part: Part) -> tuple | None:
-        x = part.read(names)
-        if not x.shape[1]:
-            return None
-        mean = x.mean(axis=1)
-        d = x - mean[:, None]
-        moments = [x.shape[1], mean, (d * d).sum(1), (d * d[ih]).sum(1), (d * d[im]).sum(1)]
-        del d
-        b = _bins(x, base, scale)
-        located = np.bincount((b + offsets).ravel(), minlength=k * BINS).reshape(k, BINS)
-        return moments, x.min(axis=1), x.max(axis=1), np.isfinite(x).all(axis=1), located
-
-    empty = [0, np.zeros(k), np.zeros(k), np.zeros(k), np.zeros(k)]
-    acc = {g: empty for g in members}
-    lo = {g: np.full(k, np.inf) for g in members}
-    hi = {g: np.full(k, -np.inf) for g in members}
-    counts = {g: np.zeros((k, BINS), np.int64) for g in members}
-    finite = np.ones(k, bool)
-    for part, got in zip(
-        parts, _in_order(pool, first, parts, threads), strict=True
-    ):  # in the parts' order
-        if got is None:
-            continue
-        moments, pmin, pmax, pfinite, located = got
-        finite &= pfinite
-        for g in targets(part):
-            acc[g] = _merge(acc[g], moments, ih, im)
-            np.minimum(lo[g], pmin, out=lo[g])
-            np.maximum(hi[g], pmax, out=hi[g])
-            counts[g] += located
+    scan = _Scan(parts, columns, against, pool, threads)
+    acc, lo, hi, counts, finite = scan.first_pass()
     n = acc[ALL][0]
     if n == 0:
         raise ValueError("no rows to summarise")
-    groups = [g for g in members if acc[g][0] > 0]
+    groups = [g for g in scan.members if acc[g][0] > 0]
     varies = finite & (hi[ALL] > lo[ALL])  # located by bins; else one value, or the plain way
-
-    # the bins of each group's order statistics: {(group, column): {bin: [(rank, in bin)]}}
-    wanted: dict[tuple[str, int], dict[int, list[tuple[int, int]]]] = {}
-    need = {g: np.zeros((k, BINS), bool) for g in members}
-    for g in groups:
-        ranks = _ranks(acc[g][0])
-        cum = np.cumsum(counts[g], axis=1)
-        for c in np.flatnonzero(varies):
-            at = np.searchsorted(cum[c], ranks, side="right")
-            before = np.where(at > 0, cum[c][np.maximum(at - 1, 0)], 0)
-            per_bin: dict[int, list[tuple[int, int]]] = {}
-            for rank, b, within in zip(ranks, at, ranks - before, strict=True):
-                per_bin.setdefault(int(b), []).append((int(rank), int(within)))
-            wanted[(g, int(c))] = per_bin
-            need[g][c, list(per_bin)] = True
+    wanted, need = scan.locate(groups, acc, counts, varies)
     del counts
     n_bins = bins(int(n)) if callable(bins) else bins
+    names = scan.names
     edges = {
         name: np.histogram_bin_edges(np.array([lo[ALL][c], hi[ALL][c]]), n_bins)
         for name in histograms
         if finite[c := names.index(name)]
     }
-
-    # pass 2: the values in those bins (by the part's own group), and the histograms
-    @_quiet
-    def second(part: Part) -> tuple:
-        x = part.read(names)
-        b = _bins(x, base, scale)
-        mask = np.zeros((k, x.shape[1]), bool)
-        for g in targets(part):
-            mask |= np.take_along_axis(need[g], b, axis=1)
-        held = {
-            int(c): _distinct(b[c][mask[c]], x[c][mask[c]], np.ones(mask[c].sum(), np.int64))
-            for c in np.flatnonzero(varies)
-        }
-        hist = {
-            name: np.histogram(x[names.index(name)], bins=n_bins, range=(e[0], e[-1]))[0]
-            for name, e in edges.items()
-        }
-        return held, hist
-
-    # the distinct values of those bins and their counts, by the part's group: their number,
-    # not the rows', bounds the memory (tied values are kept once)
-    held: dict[tuple[str, int], list[tuple[npt.NDArray, ...]]] = {}
-    hist = {name: {g: np.zeros(n_bins, np.int64) for g in groups} for name in edges}
-    for part, (part_held, part_hist) in zip(
-        parts, _in_order(pool, second, parts, threads), strict=True
-    ):
-        for c, got in part_held.items():
-            kept = held.setdefault((part.label, c), [])
-            kept.append(got)
-            if len(kept) > 8:
-                kept[:] = [_distinct(*(np.concatenate(a) for a in zip(*kept, strict=True)))]
-        for g in targets(part):
-            for name, h in part_hist.items():
-                hist[name][g] += h
-    order_stats: dict[tuple[str, int], dict[int, float]] = {}
-    for (g, c), per_bin in wanted.items():
-        pieces = [p for lab in members[g] for p in held.get((lab, c), [])]
-        b, v, w = _distinct(*(np.concatenate(a) for a in zip(*pieces, strict=True)))
-        got: dict[int, float] = {}
-        for bb, asks in per_bin.items():
-            here = b == bb
-            values, upto = v[here], np.cumsum(w[here])  # sorted by value
-            for rank, within in asks:
-                got[rank] = float(values[np.searchsorted(upto, within, side="right")])
-        order_stats[(g, c)] = got
-    del held
-
-    # columns with a value that is not finite: the plain way, in memory
-    plain = [c for c in range(k) if not finite[c]]
-    values_of: dict[tuple[str, int], npt.NDArray] = {}
-    if plain:
-        pieces_of: dict[tuple[str, int], list[npt.NDArray]] = {}
-        for part in parts:
-            x = part.read([names[c] for c in plain])
-            for i, c in enumerate(plain):
-                pieces_of.setdefault((part.label, c), []).append(x[i])
-        for g in groups:
-            for c in plain:
-                values_of[(g, c)] = np.concatenate(
-                    [v for lab in members[g] for v in pieces_of.get((lab, c), [])]
-                )
-        for name in histograms:
-            if (c := names.index(name)) in plain:
-                edges[name] = e = np.histogram_bin_edges(values_of[(ALL, c)], n_bins)
-                hist[name] = {g: np.histogram(values_of[(g, c)], bins=e)[0] for g in groups}
+    order_stats, hist = scan.second_pass(groups, wanted, need, varies, edges, n_bins)
+    plain = [c for c in range(scan.k) if not finite[c]]
+    values_of = scan.plain(groups, plain) if plain else {}
+    for name in histograms:
+        if (c := names.index(name)) in plain:
+            edges[name] = e = np.histogram_bin_edges(values_of[(ALL, c)], n_bins)
+            hist[name] = {g: np.histogram(values_of[(g, c)], bins=e)[0] for g in groups}
 
     stats: dict[str, GroupStatistics] = {}
     for g in groups:
@@ -382,6 +261,149 @@ def _scan(parts, columns, against, histograms, bins, pool, threads) -> DatasetSc
             against=tuple(against),
         )
     return DatasetScan(int(n), stats, {name: (edges[name], hist[name]) for name in edges})
+
+
+class _Scan:
+    """The passes of ``scan_parts`` over ``parts`` (their columns ``names``)."""
+
+    def __init__(self, parts, columns, against, pool, threads) -> None:
+        self.parts, self.pool, self.threads = parts, pool, threads
+        self.names = names = list(dict.fromkeys([*columns, *against]))
+        self.ih, self.im = names.index(against[0]), names.index(against[1])
+        self.k = len(names)
+        labels = sorted({p.label for p in parts} - {ALL})
+        self.members = {ALL: [*labels, ALL], **{g: [g] for g in labels}}
+        # the locating bins' span: the parts' declared bounds, or a pass for them
+        declared = list(self._each(lambda p: p.bounds(names)))
+        if any(b is None for b in declared):
+            declared = list(self._each(_quiet(lambda p: _bounds(p.read(names)))))
+        span_lo = np.min([b[0] for b in declared], axis=0, initial=np.inf)
+        span_hi = np.max([b[1] for b in declared], axis=0, initial=-np.inf)
+        spans = np.isfinite(span_lo) & np.isfinite(span_hi) & (span_hi > span_lo)
+        self.scale = np.where(spans, BINS / np.where(spans, span_hi - span_lo, 1.0), 0.0)
+        self.base = np.where(spans, span_lo, 0.0)
+
+    def _each(self, f: Callable) -> Iterable:
+        return _in_order(self.pool, f, self.parts, self.threads)
+
+    @staticmethod
+    def targets(part: Part) -> tuple[str, ...]:
+        """The groups a part counts in."""
+        return (ALL,) if part.label == ALL else (ALL, part.label)
+
+    def first_pass(self) -> tuple:
+        """Moments, minima, maxima and locating counts of each group; finite columns."""
+        k, ih, im = self.k, self.ih, self.im
+        offsets = (np.arange(k) * BINS)[:, None]
+
+        @_quiet
+        def first(part: Part) -> tuple | None:
+            x = part.read(self.names)
+            if not x.shape[1]:
+                return None
+            mean = x.mean(axis=1)
+            d = x - mean[:, None]
+            moments = [x.shape[1], mean, (d * d).sum(1), (d * d[ih]).sum(1), (d * d[im]).sum(1)]
+            del d
+            b = _bins(x, self.base, self.scale)
+            located = np.bincount((b + offsets).ravel(), minlength=k * BINS).reshape(k, BINS)
+            return moments, x.min(axis=1), x.max(axis=1), np.isfinite(x).all(axis=1), located
+
+        empty = [0, np.zeros(k), np.zeros(k), np.zeros(k), np.zeros(k)]
+        acc = {g: empty for g in self.members}
+        lo = {g: np.full(k, np.inf) for g in self.members}
+        hi = {g: np.full(k, -np.inf) for g in self.members}
+        counts = {g: np.zeros((k, BINS), np.int64) for g in self.members}
+        finite = np.ones(k, bool)
+        for part, got in zip(self.parts, self._each(first), strict=True):  # in the parts' order
+            if got is None:
+                continue
+            moments, pmin, pmax, pfinite, located = got
+            finite &= pfinite
+            for g in self.targets(part):
+                acc[g] = _merge(acc[g], moments, ih, im)
+                np.minimum(lo[g], pmin, out=lo[g])
+                np.maximum(hi[g], pmax, out=hi[g])
+                counts[g] += located
+        return acc, lo, hi, counts, finite
+
+    def locate(self, groups, acc, counts, varies) -> tuple:
+        """The bins of each group's order statistics, {(group, column): {bin: [(rank, rank in
+        the bin)]}}, and each group's needed bins as a mask."""
+        wanted: dict[tuple[str, int], dict[int, list[tuple[int, int]]]] = {}
+        need = {g: np.zeros((self.k, BINS), bool) for g in self.members}
+        for g in groups:
+            ranks = _ranks(acc[g][0])
+            cum = np.cumsum(counts[g], axis=1)
+            for c in np.flatnonzero(varies):
+                at = np.searchsorted(cum[c], ranks, side="right")
+                before = np.where(at > 0, cum[c][np.maximum(at - 1, 0)], 0)
+                per_bin: dict[int, list[tuple[int, int]]] = {}
+                for rank, b, within in zip(ranks, at, ranks - before, strict=True):
+                    per_bin.setdefault(int(b), []).append((int(rank), int(within)))
+                wanted[(g, int(c))] = per_bin
+                need[g][c, list(per_bin)] = True
+        return wanted, need
+
+    def second_pass(self, groups, wanted, need, varies, edges, n_bins) -> tuple:
+        """The order statistics ``wanted`` asks for, and the histograms on ``edges``."""
+        names = self.names
+
+        @_quiet
+        def second(part: Part) -> tuple:
+            x = part.read(names)
+            b = _bins(x, self.base, self.scale)
+            mask = np.zeros((self.k, x.shape[1]), bool)
+            for g in self.targets(part):
+                mask |= np.take_along_axis(need[g], b, axis=1)
+            held = {
+                int(c): _distinct(b[c][mask[c]], x[c][mask[c]], np.ones(mask[c].sum(), np.int64))
+                for c in np.flatnonzero(varies)
+            }
+            hist = {
+                name: np.histogram(x[names.index(name)], bins=n_bins, range=(e[0], e[-1]))[0]
+                for name, e in edges.items()
+            }
+            return held, hist
+
+        # the distinct values of those bins and their counts, by the part's group: their
+        # number, not the rows', bounds the memory (tied values are kept once)
+        held: dict[tuple[str, int], list[tuple[npt.NDArray, ...]]] = {}
+        hist = {name: {g: np.zeros(n_bins, np.int64) for g in groups} for name in edges}
+        for part, (part_held, part_hist) in zip(self.parts, self._each(second), strict=True):
+            for c, got in part_held.items():
+                kept = held.setdefault((part.label, c), [])
+                kept.append(got)
+                if len(kept) > 8:
+                    kept[:] = [_distinct(*(np.concatenate(a) for a in zip(*kept, strict=True)))]
+            for g in self.targets(part):
+                for name, h in part_hist.items():
+                    hist[name][g] += h
+        order_stats: dict[tuple[str, int], dict[int, float]] = {}
+        for (g, c), per_bin in wanted.items():
+            pieces = [p for lab in self.members[g] for p in held.get((lab, c), [])]
+            b, v, w = _distinct(*(np.concatenate(a) for a in zip(*pieces, strict=True)))
+            got: dict[int, float] = {}
+            for bb, asks in per_bin.items():
+                here = b == bb
+                values, upto = v[here], np.cumsum(w[here])  # sorted by value
+                for rank, within in asks:
+                    got[rank] = float(values[np.searchsorted(upto, within, side="right")])
+            order_stats[(g, c)] = got
+        return order_stats, hist
+
+    def plain(self, groups, plain) -> dict[tuple[str, int], npt.NDArray]:
+        """The columns ``plain`` (with a value that is not finite) of each group, in memory."""
+        pieces: dict[tuple[str, int], list[npt.NDArray]] = {}
+        for part in self.parts:
+            x = part.read([self.names[c] for c in plain])
+            for i, c in enumerate(plain):
+                pieces.setdefault((part.label, c), []).append(x[i])
+        return {
+            (g, c): np.concatenate([v for lab in self.members[g] for v in pieces.get((lab, c), [])])
+            for g in groups
+            for c in plain
+        }
 
 
 def _in_order(pool: ThreadPoolExecutor, f: Callable, items: Sequence, threads: int) -> Iterable:
