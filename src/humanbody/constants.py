@@ -29,6 +29,10 @@ POPULATION_CHUNK = 10000
 #: the per-task costs (the Pinocchio cross-check, two Parquet parts) are 5-10 % of the task's.
 POPULATION_CHUNK_MIN, POPULATION_CHUNK_MAX = 1000, 25000
 POPULATION_CHUNKS_PER_WORKER = 4
+#: ``population``'s report trains the surrogate at scale on datasets of at least this many
+#: subjects: with the default 20 % held out, 100 unseen subjects, enough for a 99th percentile
+#: of the error.
+POPULATION_SURROGATE_MIN_N = 500
 
 #: Longest marker gap ``ik --max-gap`` / ``read_markers(max_gap_s=)`` may ask to fill [s]: a
 #: spline through a marker's samples says nothing of where it was for longer than this.

@@ -442,6 +442,53 @@ def test_population_states_each_stage_on_stderr(cluster, tmp_path, capsys, monke
 
 
 @pytest.mark.slow  # a Dask cluster
+def test_the_surrogates_process_starts_before_the_run_when_the_report_will_train_it(
+    cluster, tmp_path, capsys, monkeypatch
+):
+    """From ``POPULATION_SURROGATE_MIN_N`` subjects the command starts the surrogate's
+    process before the run (it imports scikit-learn while the workers compute), hands it to
+    the report and stops it afterwards; below, or with ``--no-report``, it starts none."""
+    from humanbody import constants
+    from humanbody.reports import _surrogate_aside
+    from humanbody.reports import population as population_report
+    from humanbody.workflows import population as workflow
+
+    events: list = []
+
+    class Recorded(_surrogate_aside.Aside):
+        def __init__(self):
+            events.append("aside")
+            super().__init__()
+
+    def report(folder, aside=None, **_):
+        events.append(("report", aside))
+        return []
+
+    real_run = workflow.run_population
+
+    def run(*args, **kwargs):
+        events.append("run")
+        return real_run(*args, **kwargs)
+
+    monkeypatch.setattr(_surrogate_aside, "Aside", Recorded)
+    monkeypatch.setattr(population_report, "write_population_report", report)
+    monkeypatch.setattr(workflow, "run_population", run)
+    base = ["--chunk", 10, "--scheduler", cluster.scheduler_address]
+    assert _population_main(capsys, ["--n", 30, *base, "-o", tmp_path / "a"])[0] == 0
+    assert events == ["run", ("report", None)]  # 30 < 500: no process
+    events.clear()
+    monkeypatch.setattr(constants, "POPULATION_SURROGATE_MIN_N", 30)
+    assert _population_main(capsys, ["--n", 30, *base, "-o", tmp_path / "b"])[0] == 0
+    assert events[:2] == ["aside", "run"]
+    ((_, handed),) = events[2:]
+    assert isinstance(handed, Recorded) and handed._proc.poll() is not None  # stopped
+    events.clear()
+    argv = ["--n", 30, *base, "--no-report", "-o", tmp_path / "c"]
+    assert _population_main(capsys, argv)[0] == 0
+    assert events == ["run"]
+
+
+@pytest.mark.slow  # a Dask cluster
 def test_population_shows_a_bar_on_a_terminal_only(cluster, tmp_path, capsys, monkeypatch):
     """On a terminal the chunks' progress is a tqdm bar on stderr, cleared when done; the
     stage lines are the same, and stdout is not touched."""

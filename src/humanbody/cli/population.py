@@ -129,7 +129,8 @@ def cmd_population(args: argparse.Namespace) -> int:
             "summarised": SUMMARY_COLUMNS,
         }
     aside = None
-    if spine and not args.no_report:  # imports scikit-learn while the cluster starts and runs
+    if spine and not args.no_report and args.n >= defaults.POPULATION_SURROGATE_MIN_N:
+        # the report's surrogate: its process imports scikit-learn while the workers compute
         from humanbody.reports._surrogate_aside import Aside
 
         aside = Aside()

@@ -18,6 +18,7 @@ import numpy as np
 import numpy.typing as npt
 from matplotlib.figure import Figure
 
+from humanbody.constants import POPULATION_SURROGATE_MIN_N
 from humanbody.files import save_figure, write_rows, write_text
 from humanbody.reports import style
 from humanbody.spine.population import EXTREME_COLUMNS
@@ -41,9 +42,9 @@ if TYPE_CHECKING:
 
 #: The report's folder inside the dataset folder (dataset readers skip a leading underscore).
 REPORT_DIR = "_report"
-#: Datasets of at least this many subjects get the surrogate-at-scale section: with the
-#: default 20 % held out, 100 unseen subjects, enough for a 99th percentile of the error.
-SURROGATE_MIN_N = 500
+#: Datasets of at least this many subjects get the surrogate-at-scale section
+#: (``constants.POPULATION_SURROGATE_MIN_N``).
+SURROGATE_MIN_N = POPULATION_SURROGATE_MIN_N
 #: The report's sample: the extremes' binned medians and scatters and the surrogate at scale
 #: are computed on a seeded random sample of at most this many subjects (``read_sample``), so
 #: that the report's time and memory do not grow with the population; counts, histograms,
