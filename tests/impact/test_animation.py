@@ -6,6 +6,7 @@ no console error."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from humanbody.reports.impact import ANIMATION_SLOWDOWN, write_impact
 from humanbody.workflows.impact import impact
@@ -22,6 +23,7 @@ def _head(img):
     return np.array([cols.mean(), rows.mean()]), len(rows)
 
 
+@pytest.mark.slow  # headless Chromium
 def test_the_animation_loops_and_moves_the_head_forward(browser, tmp_path):  # noqa: F811
     run = impact(1.75, 75.0, pulse="15g,0.1s", duration=0.2, step=2e-4)
     write_impact(tmp_path, run)

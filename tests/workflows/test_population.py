@@ -227,6 +227,7 @@ def test_chunk_failing_every_retry_is_reported(cluster, tmp_path):
     assert pq.read_table(out, partitioning="hive").num_rows == 200
 
 
+@pytest.mark.slow  # a Dask cluster of its own
 def test_worker_killed_mid_chunk_is_rescheduled_and_reported(tmp_path):
     """A worker process dies (``os._exit``) while running one chunk: every subject is written.
 
