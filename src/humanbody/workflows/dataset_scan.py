@@ -13,10 +13,10 @@ histograms of height and mass. ``scan_parts`` computes them holding one part at 
   ``C_xh / sqrt(M2_x M2_h)``: ``numpy.corrcoef``'s to rounding.
 - **Percentiles** are numpy's (``method="linear"``: the order statistics at ``floor(h)`` and
   ``floor(h) + 1`` of ``h = (n - 1) q / 100``, interpolated as ``numpy.percentile`` does), exact,
-  from three passes: minima and maxima; a histogram of ``BINS`` equal bins between them, which
-  says in which bin each needed order statistic lies and at which rank within it; and the values
-  of those few bins only, sorted. A bin is a monotone function of the value, so a value's bin
-  never contradicts its order.
+  from two passes: the first (with the moments) counts each column in ``BINS`` equal bins, which
+  says in which bin each needed order statistic lies and at which rank within it; the second
+  keeps the distinct values of those few bins only, with their counts (tied values once). A
+  bin is a monotone function of the value, so a value's bin never contradicts its order.
 - **Histograms** of the columns in ``histograms`` on numpy's edges
   (``numpy.histogram_bin_edges(x, bins)`` depends on the minimum and maximum only), counted
   part by part: ``numpy.histogram``'s counts, summed.
