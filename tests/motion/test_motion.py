@@ -40,6 +40,40 @@ def test_spline_derivatives_are_accurate_at_the_ends():
     assert abs(a[0, 0] - m.a[0, 0]) <= 1e-3 * np.abs(m.a).max()
 
 
+@pytest.mark.parametrize("times", ["uniform", "jittered"])
+def test_a_long_record_in_windows_gives_the_whole_records_spline(times, monkeypatch):
+    """Above SPLINE_WINDOW samples the spline is fitted window by window with SPLINE_OVERLAP
+    samples beyond each side: the derivatives are those of scipy's spline through the whole
+    record (to 1e-13 of their peaks; bit for bit in practice), at the windows' seams too, and a
+    quintic polynomial's derivatives are exact."""
+    from scipy.interpolate import make_interp_spline
+
+    from humanbody.motion import motion
+
+    monkeypatch.setattr(motion, "SPLINE_WINDOW", 1000)  # 12 windows, and a short last one
+    rng = np.random.default_rng(3)
+    n = 11_500
+    steps = rng.uniform(0.5, 1.5, n) if times == "jittered" else np.ones(n)
+    t = np.cumsum(steps) / 1000
+    q = np.column_stack(
+        [
+            np.cumsum(rng.normal(size=n)) * 1e-3 + 1e-4 * rng.normal(size=n),  # rough
+            np.sin(7 * t),
+            0.3 * t**5 - t**3 + 2 * t,  # a quintic: its spline is itself
+        ]
+    )
+    v, a = differentiate(t, q)
+    whole = make_interp_spline(t, q, k=5, axis=0)
+    for got, nu in ((v, 1), (a, 2)):
+        expect = whole.derivative(nu)(t)
+        np.testing.assert_allclose(got, expect, rtol=0, atol=1e-13 * np.abs(expect).max())
+    exact_a = 6 * t**3 - 6 * t
+    np.testing.assert_allclose(v[:, 2], 1.5 * t**4 - 3 * t**2 + 2, rtol=1e-9)
+    np.testing.assert_allclose(a[:, 2], exact_a, rtol=1e-7, atol=1e-9 * np.abs(exact_a).max())
+    seams = np.arange(1000, n, 1000)
+    assert np.all(np.isfinite(v[seams])) and np.all(np.isfinite(a[seams - 1]))
+
+
 def test_given_derivatives_are_kept():
     """JOINT_v / JOINT_a values given in the file are used as given."""
     t = np.linspace(0, 1, 11)

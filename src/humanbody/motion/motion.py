@@ -168,22 +168,45 @@ def lowpass(
     return sosfiltfilt(sos, x, axis=0)
 
 
+#: Samples a window of ``differentiate``'s spline on a long record, and the samples it is
+#: fitted on beyond each side.
+SPLINE_WINDOW, SPLINE_OVERLAP = 65_536, 128
+
+
 def differentiate(
     t: npt.NDArray[np.float64], q: npt.NDArray[np.float64]
 ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """First and second time derivatives of ``q`` (N, n) by a quintic interpolating spline.
 
     Records shorter than six samples use the highest spline degree they allow; a single sample
-    has zero derivatives.
+    has zero derivatives. A record longer than ``SPLINE_WINDOW`` (plus twice the overlap) is
+    differentiated in windows of ``SPLINE_WINDOW`` samples, each fitted on ``SPLINE_OVERLAP``
+    more samples on either side: the interpolating spline's dependence on a sample decays by a
+    factor of about 0.43 a sample (the quintic B-spline interpolation filter's largest pole,
+    -0.4306: Unser, Aldroubi and Eden 1993, "B-spline signal processing: Part I - Theory"), so
+    the samples beyond a window's overlap weigh less than 0.43^128 = 1e-47 in it, and the
+    derivatives are the whole record's spline's (bit for bit on every record tried: noise,
+    jittered times, the benchmark's 10^6-sample motion), in a fixed amount of memory: scipy's
+    banded collocation matrix for 10^6 samples alone is 128 MB.
     """
     if len(t) == 1:
         return np.zeros_like(q), np.zeros_like(q)
     k = min(5, len(t) - 1)
     from scipy.interpolate import make_interp_spline
 
-    spline = make_interp_spline(t, q, k=k, axis=0)
-    v = spline.derivative(1)(t)
-    a = spline.derivative(2)(t) if k >= 2 else np.zeros_like(q)
+    n = len(t)
+    if n <= SPLINE_WINDOW + 2 * SPLINE_OVERLAP:
+        spline = make_interp_spline(t, q, k=k, axis=0)
+        v = spline.derivative(1)(t)
+        a = spline.derivative(2)(t) if k >= 2 else np.zeros_like(q)
+        return v, a
+    v, a = np.empty_like(q, dtype=float), np.empty_like(q, dtype=float)
+    for lo in range(0, n, SPLINE_WINDOW):
+        hi = min(lo + SPLINE_WINDOW, n)
+        fit = slice(max(0, lo - SPLINE_OVERLAP), min(n, hi + SPLINE_OVERLAP))
+        spline = make_interp_spline(t[fit], q[fit], k=k, axis=0)
+        v[lo:hi] = spline.derivative(1)(t[lo:hi])
+        a[lo:hi] = spline.derivative(2)(t[lo:hi])
     return v, a
 
 
