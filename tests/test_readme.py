@@ -70,6 +70,7 @@ def _opensim_table(path: Path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     return t, {k: table.getDependentColumn(k).to_numpy() for k in labels}
 
 
+@__import__("pytest").mark.slow  # the README's four lab commands end to end
 @__import__("pytest").mark.drawn_figures
 def test_the_lab_workflow_runs_as_written_on_the_shipped_trial(tmp_path, monkeypatch, capsys):
     """scale, ik and id of the README on OpenSim's subject 01, in-process and as written (the
