@@ -20,8 +20,8 @@ BONE_YOUNGS_MODULUS_PA, BONE_POISSON, BONE_DENSITY_KG_M3 = 16.7e9, 0.3, 1640.0
 MUSCLE_YOUNGS_MODULUS_PA, MUSCLE_POISSON = 2.0e9, 0.43
 MUSCLE_AREA_M2 = 100e-6
 
-#: Subjects per Dask task of ``population`` (about 0.3 s of the fast path's work a task on this
-#: machine's cores: the driver's per-task costs, a Parquet part and a scheduler query, stay small).
+#: Subjects per chunk of the spine cohort's fast path (``spine.fast_cohort``; about 0.3 s of its
+#: work a chunk on this machine's cores). ``population`` chooses its own (``default_chunk``).
 POPULATION_CHUNK = 10000
 #: ``population``'s default chunk: about ``POPULATION_CHUNKS_PER_WORKER`` tasks a worker (so
 #: that a slow task leaves the others work to share), within [``POPULATION_CHUNK_MIN``,

@@ -21,16 +21,19 @@ import shutil
 import stat
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable, Iterator, Sequence
-from itertools import islice
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 import numpy.typing as npt
 
 from humanbody import interrupts
 from humanbody.exceptions import HumanbodyError
+
+if TYPE_CHECKING:
+    from concurrent.futures import Executor
 
 #: The file a folder written by humanbody carries, so that ``--overwrite`` replaces only those.
 MARKER = ".humanbody"
@@ -553,17 +556,30 @@ def _arrow_rows(pa: Any, pc: Any, columns: Sequence[npt.ArrayLike]) -> Iterator[
 
     n = _check_lengths(columns)
     threads = max(1, min(os.cpu_count() or 1, -(-n // _ARROW_CHUNK)))
-    starts = iter(range(0, n, _ARROW_CHUNK))
+
+    def block(start: int) -> Any:
+        return _arrow_block(pa, pc, columns, start)
+
     with ThreadPoolExecutor(threads) as pool:
-        ahead = [pool.submit(_arrow_block, pa, pc, columns, a) for a in islice(starts, 2 * threads)]
-        while ahead:
-            rows = ahead.pop(0).result()
-            ahead += [pool.submit(_arrow_block, pa, pc, columns, a) for a in islice(starts, 1)]
+        for rows in in_order(pool, block, range(0, n, _ARROW_CHUNK), 2 * threads):
             offsets = np.frombuffer(rows.buffers()[1], dtype=np.int32)
             first, last = offsets[rows.offset], offsets[rows.offset + len(rows)]
             yield memoryview(rows.buffers()[2])[first:last]
             del rows, offsets
             pa.default_memory_pool().release_unused()
+
+
+def in_order(pool: Executor, f: Callable[[Any], Any], items: Iterable, ahead: int) -> Iterator:
+    """``f`` of each of ``items`` on ``pool``, yielded in the items' order, at most ``ahead``
+    in flight (``Executor.map`` submits every item at once and holds every answer until it is
+    taken: memory grows with the items)."""
+    pending: deque = deque()
+    for item in items:
+        pending.append(pool.submit(f, item))
+        if len(pending) >= ahead:
+            yield pending.popleft().result()
+    while pending:
+        yield pending.popleft().result()
 
 
 def _arrow_block(pa: Any, pc: Any, columns: Sequence[npt.ArrayLike], start: int) -> Any:

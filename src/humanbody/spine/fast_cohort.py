@@ -38,7 +38,7 @@ from humanbody.spine.fast import (
 from humanbody.spine.planar import PlanarChain
 
 Array = npt.NDArray[np.float64]
-#: Subjects per cross-checked chunk: a population's chunk.
+#: Subjects per cross-checked chunk (``constants.POPULATION_CHUNK``).
 COHORT_CHUNK = POPULATION_CHUNK
 #: ``engine="auto"`` takes the fast path from this many subjects: below, the cross-check of a
 #: chunk's sample (a Pinocchio model loaded per sampled subject) costs more than RNEA for all.

@@ -43,6 +43,8 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
+from humanbody.files import in_order
+
 #: Percentiles in the order of ``GroupStatistics.quantiles``: min, 1, 5, 50, 95, 99, max.
 QUANTILES = (0.0, 1.0, 5.0, 50.0, 95.0, 99.0, 100.0)
 #: Bins of the locating histogram: with 10^6 rows about 60 values a bin, of which at most
@@ -284,7 +286,7 @@ class _Scan:
         self.base = np.where(spans, span_lo, 0.0)
 
     def _each(self, f: Callable) -> Iterable:
-        return _in_order(self.pool, f, self.parts, self.threads)
+        return in_order(self.pool, f, self.parts, 2 * self.threads)
 
     @staticmethod
     def targets(part: Part) -> tuple[str, ...]:
@@ -404,21 +406,6 @@ class _Scan:
             for g in groups
             for c in plain
         }
-
-
-def _in_order(pool: ThreadPoolExecutor, f: Callable, items: Sequence, threads: int) -> Iterable:
-    """``f`` of each item, in the items' order, at most twice the pool's threads in flight
-    (``Executor.map`` would hold every answer until it is taken)."""
-    from collections import deque
-
-    ahead = 2 * threads
-    pending: deque = deque()
-    for item in items:
-        pending.append(pool.submit(f, item))
-        if len(pending) >= ahead:
-            yield pending.popleft().result()
-    while pending:
-        yield pending.popleft().result()
 
 
 def _quiet(f: Callable) -> Callable:
