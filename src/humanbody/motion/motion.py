@@ -185,9 +185,9 @@ def differentiate(
     factor of about 0.43 a sample (the quintic B-spline interpolation filter's largest pole,
     -0.4306: Unser, Aldroubi and Eden 1993, "B-spline signal processing: Part I - Theory"), so
     the samples beyond a window's overlap weigh less than 0.43^128 = 1e-47 in it, and the
-    derivatives are the whole record's spline's (bit for bit on every record tried: noise,
-    jittered times, the benchmark's 10^6-sample motion), in a fixed amount of memory: scipy's
-    banded collocation matrix for 10^6 samples alone is 128 MB.
+    derivatives are the whole record's spline's to rounding (bit for bit on noise, jittered
+    times, the benchmark's 10^6-sample motion and a real IK output of AddBiomechanics), in a
+    fixed amount of memory: scipy's banded collocation matrix for 10^6 samples alone is 128 MB.
     """
     if len(t) == 1:
         return np.zeros_like(q), np.zeros_like(q)
