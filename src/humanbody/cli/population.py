@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import threading
 from pathlib import Path
 
 from humanbody import constants as defaults
@@ -128,6 +129,11 @@ def cmd_population(args: argparse.Namespace) -> int:
             "schema": COLUMNS,
             "summarised": SUMMARY_COLUMNS,
         }
+    if not args.no_report:
+        # the report's module and matplotlib (about 0.6 s) imported while the workers compute
+        _import_in_background(
+            "humanbody.reports.population" if spine else "humanbody.reports.impact_population"
+        )
     aside = None
     if spine and not args.no_report and args.n >= defaults.POPULATION_SURROGATE_MIN_N:
         # the report's surrogate: its process imports scikit-learn while the workers compute
@@ -164,6 +170,23 @@ def cmd_population(args: argparse.Namespace) -> int:
     for first, last, reason in run.failed:
         print(f"failed: subjects {first}-{last}: {reason}", file=sys.stderr)
     return 1 if run.failed else 0
+
+
+def _import_in_background(module: str) -> threading.Thread:
+    """Import ``module`` in a daemon thread (started; returned). A failure is left to the
+    import that needs it (it raises there, with its message), and an import still running
+    when that one starts is waited for by Python's import lock."""
+
+    def run() -> None:
+        import contextlib
+        import importlib
+
+        with contextlib.suppress(BaseException):
+            importlib.import_module(module)
+
+    thread = threading.Thread(target=run, name=f"import {module}", daemon=True)
+    thread.start()
+    return thread
 
 
 #: -o OUT.parquet is checked by cmd_population, with the disk space it will take.
