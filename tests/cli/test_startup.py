@@ -106,12 +106,14 @@ def test_the_reports_import_in_the_background_imports_or_leaves_the_error_to_the
     (tmp_path / "hb_probe_report.py").write_text("LOADED = 1\n")
     (tmp_path / "hb_probe_broken.py").write_text("raise RuntimeError('broken on purpose')\n")
     monkeypatch.syspath_prepend(str(tmp_path))
-    for name in ("hb_probe_report", "hb_probe_broken"):
-        monkeypatch.delitem(sys.modules, name, raising=False)
-    _import_in_background("hb_probe_report").join(10)
-    assert sys.modules["hb_probe_report"].LOADED == 1
-    _import_in_background("hb_probe_broken").join(10)
-    assert "hb_probe_broken" not in sys.modules
-    assert capfd.readouterr() == ("", "")
-    with pytest.raises(RuntimeError, match="broken on purpose"):
-        import hb_probe_broken  # noqa: F401
+    try:
+        _import_in_background("hb_probe_report").join(10)
+        assert sys.modules["hb_probe_report"].LOADED == 1
+        _import_in_background("hb_probe_broken").join(10)
+        assert "hb_probe_broken" not in sys.modules
+        assert capfd.readouterr() == ("", "")
+        with pytest.raises(RuntimeError, match="broken on purpose"):
+            import hb_probe_broken  # noqa: F401
+    finally:
+        for name in ("hb_probe_report", "hb_probe_broken"):
+            sys.modules.pop(name, None)
