@@ -492,9 +492,21 @@ _ARROW_MIN_ROWS = 20_000
 #: |x| in [_PLAIN_LOW, _PLAIN_HIGH) (and zeros): pyarrow's shortest digits in positional
 #: notation, as repr's, but for repr's ``.0`` after a whole number. Below _SCI_BELOW and from
 #: _SCI_FROM both write d.ddde-XX / d.ddde+XX with the same digits (an exponent of two digits
-#: or more, where repr pads and pyarrow does not). repr is asked for the rest.
+#: or more, where repr pads and pyarrow does not). In [_SCI_BELOW, _PLAIN_LOW) the digits are
+#: the same and the layout differs: pyarrow writes 0.0000ddd from 1e-6 and d.ddde-7 below it,
+#: repr d.ddde-05 and d.ddde-07; _SMALL's patterns turn the one into the other.
+#: repr is asked for the rest (NaN, infinities, [_PLAIN_HIGH, _SCI_FROM)).
 _PLAIN_LOW, _PLAIN_HIGH = 1e-4, 1e10
 _SCI_BELOW, _SCI_FROM = 1e-9, 1e16
+#: (pattern, replacement) of pyarrow's text of |x| in [_SCI_BELOW, _PLAIN_LOW) to repr's: four
+#: zeros after the point are an exponent of -5, five of -6; a one-digit exponent is padded.
+_SMALL = (
+    (r"^(-?)0\.0000([1-9])$", r"\1\2e-05"),
+    (r"^(-?)0\.0000([1-9])(\d+)$", r"\1\2.\3e-05"),
+    (r"^(-?)0\.00000([1-9])$", r"\1\2e-06"),
+    (r"^(-?)0\.00000([1-9])(\d+)$", r"\1\2.\3e-06"),
+    (r"e-([1-9])$", r"e-0\1"),
+)
 #: pyarrow when it is installed and formats as :func:`_arrow_cells` expects (checked once on
 #: probe values against repr), else None: the per-cell writer then. Filled on first use.
 _ARROW: list[Any] = []
@@ -513,6 +525,7 @@ def _arrow() -> Any:
             [
                 [0.0, -0.0, 1.0, -3.0, 0.1, 1 / 3, 2.5, 1e-4, 9999999999.999998, 5e-324, 1e16],
                 [1e9, 123456.75, -1e-5, 1e15, np.nan, np.inf, -np.inf, 2.0**53, 1e-10],
+                [1.5e-5, -2e-5, 3e-6, -1e-6, 9.99e-7, 1.5e-7, 1e-9, -4.25e-9, 9.9e-5],
                 [-1.35e-10, 2.5e-100, 1e-300, 2.2250738585072014e-308, 1.5e16, -1e22, 1e300],
                 10.0 ** rng.uniform(-5, 11, 64) * rng.choice([-1.0, 1.0], 64),
             ]
@@ -537,11 +550,19 @@ def _arrow_cells(pa: Any, pc: Any, column: npt.ArrayLike | Sequence[object]) -> 
         plain = ((size >= _PLAIN_LOW) & (size < _PLAIN_HIGH)) | (x == 0)
         whole = plain & (x == np.trunc(x))
         plain |= ((size < _SCI_BELOW) & (x != 0)) | ((size >= _SCI_FROM) & (size < np.inf))
+        small = (size >= _SCI_BELOW) & (size < _PLAIN_LOW)
     if whole.any():  # pyarrow writes 3 and -0 where repr writes 3.0 and -0.0
         mask = pa.array(whole)
         dotted = pc.binary_join_element_wise(text.filter(mask), ".0", "")
         text = pc.replace_with_mask(text, mask, dotted)
-    if not plain.all():  # short exponents, NaN, inf: repr's own text
+    if small.any():  # repr's layout of pyarrow's digits (_SMALL)
+        mask = pa.array(small)
+        laid = text.filter(mask)
+        for pattern, replacement in _SMALL:
+            laid = pc.replace_substring_regex(laid, pattern=pattern, replacement=replacement)
+        text = pc.replace_with_mask(text, mask, laid)
+        plain |= small
+    if not plain.all():  # NaN, inf, [_PLAIN_HIGH, _SCI_FROM): repr's own text
         rest = list(map(repr, x[~plain].tolist()))
         text = pc.replace_with_mask(text, pa.array(~plain), pa.array(rest, pa.string()))
     return text

@@ -37,11 +37,15 @@ def _floats():
     decades = 10.0 ** RNG.uniform(-330, 308, N) * RNG.choice([-1.0, 1.0], N)
     near = 10.0 ** RNG.uniform(-11, 17, N) * RNG.choice([-1.0, 1.0], N)
     whole = np.round(RNG.standard_normal(N) * 10.0 ** RNG.integers(0, 17, N))
+    # where pyarrow's layout is rewritten into repr's: 0.0000ddd and d.ddde-7
+    small = 10.0 ** RNG.uniform(-9.05, -3.95, N) * RNG.choice([-1.0, 1.0], N)
     edges = [0.0, -0.0, 1e-4, np.nextafter(1e-4, 0), 1e10, np.nextafter(1e10, 0), 1e15, 1e16,
              1e-9, np.nextafter(1e-9, 0), np.nextafter(1e-9, 1), -1.35e-10, 1e22,
              np.nextafter(1e16, 0), 2.0**53, 2.0**53 + 2, 5e-324, 2.2250738585072014e-308,
-             1.7976931348623157e308, 0.1, 1 / 3, np.nan, -np.nan, np.inf, -np.inf]  # fmt: skip
-    return [bits, decades, near, whole, np.array(edges * 10)[:N].repeat(N // 200)[:N]]
+             1.7976931348623157e308, 0.1, 1 / 3, np.nan, -np.nan, np.inf, -np.inf,
+             1e-6, np.nextafter(1e-6, 0), np.nextafter(1e-6, 1), 1e-5, np.nextafter(1e-5, 0),
+             5e-5, -5e-6, 5e-7, 9.999999999999999e-05]  # fmt: skip
+    return [bits, decades, near, whole, small, np.array(edges * 10)[:N].repeat(N // 200)[:N]]
 
 
 def test_the_pyarrow_writer_gives_the_per_cell_writers_bytes():
