@@ -15,6 +15,7 @@ import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -32,21 +33,14 @@ from humanbody.dynamics.inverse import (
 from humanbody.dynamics.kinematics import frame_positions
 from humanbody.exceptions import InvalidOption
 from humanbody.model.pinocchio import RobotModel, load_model
-from humanbody.motion.calibration import CalibrationResult, calibrate_static
-from humanbody.motion.ik import (
-    IKResult,
-    MarkerSet,
-    calibrated_marker_set_path,
-    find_calibrated_marker_set,
-    frames_without_markers,
-    marker_set_path,
-    read_marker_set,
-    solve_ik,
-)
 from humanbody.motion.lab_axes import LabAxes
 from humanbody.motion.loads import ExternalLoads
 from humanbody.motion.motion import base_motion, motion_from_trajectory
 from humanbody.workflows.angles import AngleFile
+
+if TYPE_CHECKING:  # ik and scale import them when they run: fk and id need neither (80 ms)
+    from humanbody.motion.calibration import CalibrationResult
+    from humanbody.motion.ik import IKResult, MarkerSet
 
 Array = npt.NDArray[np.float64]
 #: Told the name of each stage of a run as it starts.
@@ -357,6 +351,8 @@ class IkRun:
 def marker_set_file(path: str | Path) -> Path:
     """A marker set's file, or the name of a shipped set (``opensim_gait_leg``: the markers of
     OpenSim's gait models, docs/markers.md) when no such file exists."""
+    from humanbody.motion.ik import marker_set_path
+
     path = Path(path)
     if not path.exists() and path.suffix == "" and marker_set_path(path.name).is_file():
         return marker_set_path(path.name)
@@ -373,6 +369,13 @@ def ik_marker_set(
         InvalidOption: No set given, none beside the URDF and none shipped for the chain.
         MarkerSetError: The set cannot be read, or does not fit the model.
     """
+    from humanbody.motion.ik import (
+        calibrated_marker_set_path,
+        find_calibrated_marker_set,
+        marker_set_path,
+        read_marker_set,
+    )
+
     if marker_set is not None:
         return read_marker_set(marker_set_file(marker_set), robot), None
     calibrated = find_calibrated_marker_set(urdf, robot)
@@ -411,6 +414,7 @@ def inverse_kinematics(
             of the set; as ``ik_marker_set``.
         And as ``motion.markers.read_markers`` and ``motion.ik.solve_ik``.
     """
+    from humanbody.motion.ik import frames_without_markers, solve_ik
     from humanbody.motion.markers import read_markers  # the one coupling to the marker readers
 
     limit = MAX_GAP_LIMIT_S
@@ -477,6 +481,8 @@ def scale(
     Raises:
         As ``motion.calibration.calibrate_static``.
     """
+    from humanbody.motion.calibration import calibrate_static
+
     return calibrate_static(
         kind,
         static,
