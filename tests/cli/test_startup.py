@@ -93,23 +93,23 @@ def test_the_quick_commands_do_not_even_load_numpy_or_pinocchio():
     assert json.loads(r.stdout.strip().splitlines()[-1]) == []
 
 
-def test_the_reports_import_in_the_background_imports_or_leaves_the_error_to_the_caller(
+def test_an_import_in_the_background_imports_or_leaves_the_error_to_the_caller(
     tmp_path, monkeypatch, capfd
 ):
-    """``population`` imports its report's module while the workers compute: the module is then
-    loaded once, and an import that fails prints nothing there (the caller's own import says
-    why)."""
+    """``population`` imports its report's module while the workers compute, ``id`` scipy's
+    spline while it reads: the module is then loaded once, and an import that fails prints
+    nothing there (the caller's own import says why)."""
     import pytest
 
-    from humanbody.cli.population import _import_in_background
+    from humanbody.cli._command import import_in_background
 
     (tmp_path / "hb_probe_report.py").write_text("LOADED = 1\n")
     (tmp_path / "hb_probe_broken.py").write_text("raise RuntimeError('broken on purpose')\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     try:
-        _import_in_background("hb_probe_report").join(10)
+        import_in_background("hb_probe_report").join(10)
         assert sys.modules["hb_probe_report"].LOADED == 1
-        _import_in_background("hb_probe_broken").join(10)
+        import_in_background("hb_probe_broken").join(10)
         assert "hb_probe_broken" not in sys.modules
         assert capfd.readouterr() == ("", "")
         with pytest.raises(RuntimeError, match="broken on purpose"):

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import argparse
 import sys
-import threading
 from pathlib import Path
 
 from humanbody import constants as defaults
 from humanbody.cli import _args, _output
-from humanbody.cli._command import Command
+from humanbody.cli._command import Command, import_in_background
 from humanbody.cli._errors import UsageError
 
 
@@ -131,7 +130,7 @@ def cmd_population(args: argparse.Namespace) -> int:
         }
     if not args.no_report:
         # the report's module and matplotlib (about 0.6 s) imported while the workers compute
-        _import_in_background(
+        import_in_background(
             "humanbody.reports.population" if spine else "humanbody.reports.impact_population"
         )
     aside = None
@@ -170,23 +169,6 @@ def cmd_population(args: argparse.Namespace) -> int:
     for first, last, reason in run.failed:
         print(f"failed: subjects {first}-{last}: {reason}", file=sys.stderr)
     return 1 if run.failed else 0
-
-
-def _import_in_background(module: str) -> threading.Thread:
-    """Import ``module`` in a daemon thread (started; returned). A failure is left to the
-    import that needs it (it raises there, with its message), and an import still running
-    when that one starts is waited for by Python's import lock."""
-
-    def run() -> None:
-        import contextlib
-        import importlib
-
-        with contextlib.suppress(BaseException):
-            importlib.import_module(module)
-
-    thread = threading.Thread(target=run, name=f"import {module}", daemon=True)
-    thread.start()
-    return thread
 
 
 #: -o OUT.parquet is checked by cmd_population, with the disk space it will take.
