@@ -130,14 +130,20 @@ class RobotModel:
         angles: npt.NDArray[np.float64],
         joints: tuple[str, ...],
         base: npt.NDArray[np.float64] | None = None,
+        *,
+        copy: bool = True,
     ) -> npt.NDArray[np.float64]:
         """Configurations (N, nq) from joint angles (N, len(joints)) [rad]; other joints at 0.
 
         Continuous joints (cos, sin parametrised in Pinocchio) are handled. A floating base
         stays at the identity unless ``base`` gives its poses: (N, 7) rows x, y, z [m] and the
         unit quaternion qx, qy, qz, qw of the root in the world (Pinocchio's order).
+        ``copy=False`` gives ``angles`` itself when it is the configurations already (every
+        coordinate an angle, in order, no base): no second array of the record's size.
         """
         angles = np.atleast_2d(np.asarray(angles, dtype=float))
+        if not copy and base is None and _in_order(self.model, joints):
+            return angles
         q = np.tile(pin.neutral(self.model), (angles.shape[0], 1))
         if base is not None:
             if not self.floating_base:
@@ -153,14 +159,32 @@ class RobotModel:
         return q
 
     def tangent(
-        self, values: npt.NDArray[np.float64], joints: tuple[str, ...]
+        self, values: npt.NDArray[np.float64], joints: tuple[str, ...], *, copy: bool = True
     ) -> npt.NDArray[np.float64]:
-        """Velocities or accelerations (N, nv) from per-joint values (N, len(joints)); others 0."""
+        """Velocities or accelerations (N, nv) from per-joint values (N, len(joints)); others 0.
+        ``copy=False`` gives ``values`` itself when it is that array already (every velocity
+        given, in order)."""
         values = np.atleast_2d(np.asarray(values, dtype=float))
+        if not copy and _in_order(self.model, joints):
+            return values
         out = np.zeros((values.shape[0], self.model.nv))
         for col, name in enumerate(joints):
             out[:, self.model.joints[self.model.getJointId(name)].idx_v] = values[:, col]
         return out
+
+
+def _in_order(model: pin.Model, joints: tuple[str, ...]) -> bool:
+    """Whether ``joints`` are the model's coordinates and velocities, one each, in order: then
+    per-joint columns are the model's own configurations and velocities."""
+    if not len(joints) == model.nq == model.nv:
+        return False
+    for k, name in enumerate(joints):
+        if not model.existJointName(name):
+            return False
+        j = model.joints[model.getJointId(name)]
+        if (j.idx_q, j.nq, j.idx_v, j.nv) != (k, 1, k, 1):
+            return False
+    return True
 
 
 def check_inertial(link: UrdfLink, label: str) -> None:

@@ -311,9 +311,10 @@ def inverse_dynamics(
         traj, cutoff_hz=_loads_cutoff(angles.cutoff_hz, loads, external)
     )
     _start(stage, "dynamics")
-    q = robot.configuration(motion.q, motion.joints, motion.base_q)
-    v = robot.tangent(motion.v, motion.joints)
-    a = robot.tangent(motion.a, motion.joints)
+    # the motion's own arrays where they are the model's already (deleted below: not shared)
+    q = robot.configuration(motion.q, motion.joints, motion.base_q, copy=False)
+    v = robot.tangent(motion.v, motion.joints, copy=False)
+    a = robot.tangent(motion.a, motion.joints, copy=False)
     if motion.base_v is not None:
         v[:, :6], a[:, :6] = motion.base_v, motion.base_a
     t = motion.t
