@@ -96,9 +96,9 @@ def test_the_quick_commands_do_not_even_load_numpy_or_pinocchio():
 def test_an_import_in_the_background_imports_or_leaves_the_error_to_the_caller(
     tmp_path, monkeypatch, capfd
 ):
-    """``population`` imports its report's module while the workers compute, ``id`` scipy's
-    spline while it reads: the module is then loaded once, and an import that fails prints
-    nothing there (the caller's own import says why)."""
+    """``population`` imports its report's module while the workers compute: the module is then
+    loaded once, and an import that fails prints nothing there (the caller's own import says
+    why)."""
     import pytest
 
     from humanbody.cli._command import import_in_background

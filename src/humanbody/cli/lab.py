@@ -11,7 +11,7 @@ from pathlib import Path
 
 from humanbody import constants as defaults
 from humanbody.cli import _args, _output
-from humanbody.cli._command import Command, import_in_background
+from humanbody.cli._command import Command
 from humanbody.cli._errors import UsageError
 
 # -- fk: frame positions along a joint-angle trajectory, on stdout or -o OUT.csv -------------
@@ -137,8 +137,6 @@ def cmd_id(args: argparse.Namespace) -> int:
     from humanbody.reports.lab import id_csv, write_id, write_id_sto
     from humanbody.workflows.lab import inverse_dynamics
 
-    # the derivatives' spline (scipy.interpolate, about 0.6 s) imported while the angles are read
-    import_in_background("scipy.interpolate")
     robot = load_model(args.urdf)
     sto = args.output is not None and args.output.suffix.lower() == ".sto"
     if args.output is not None and args.output.suffix.lower() not in (".sto", ".csv", ".parquet"):
