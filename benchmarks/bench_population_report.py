@@ -14,8 +14,8 @@ wall time: reading the report's sample (``read_sample``), the statistics over ev
 kept: printed, not summed), the two CSV tables, the four figures drawn and encoded as PNG, the
 surrogate's 8,000-subject fit and its 11/5 protocol (``spine.surrogate_scale``, default draws).
 The imports the report needs (its module with matplotlib; scikit-learn and the surrogate) are
-timed in fresh processes after the command line's own imports; ``population`` makes them while
-its workers compute, so they are printed, not summed.
+timed in fresh processes after the command line's own imports; scikit-learn's is printed, not
+summed, because ``population`` starts the surrogate's process, which makes it, before the run.
 
 The floor is the sum of the CPU times over ``--cores`` (default: this machine's): the shortest
 wall time any split of this work over those cores can reach. It is printed beside 20 % of the
@@ -41,7 +41,7 @@ _BEFORE = "import humanbody.cli, dask.distributed, pyarrow.parquet, numpy"
 
 
 #: Pieces printed, not summed: ``population`` keeps the pass that gave ``_summary.json`` for its
-#: report, and makes the report's imports while the workers compute.
+#: report, and the surrogate's process imports scikit-learn while the workers compute.
 KEPT = "(kept, not summed) "
 DURING = "(during the run, not summed) "
 
@@ -81,9 +81,10 @@ def measure(dataset: Path) -> tuple[list, float, int]:
 
     summary = json.loads((dataset / "_summary.json").read_text())
     rows: list = []
-    for module in ("humanbody.reports.population", "humanbody.spine.surrogate"):
-        cpu, wall = _import_cpu(module)
-        rows.append((f"{DURING}import {module}", cpu, wall))
+    cpu, wall = _import_cpu("humanbody.reports.population")
+    rows.append(("import humanbody.reports.population (with matplotlib)", cpu, wall))
+    cpu, wall = _import_cpu("humanbody.spine.surrogate")
+    rows.append((f"{DURING}import humanbody.spine.surrogate (scikit-learn)", cpu, wall))
     with threadpool_limits(1), tempfile.TemporaryDirectory() as tmp:
         sample, n = _timed(rows, "read_sample (the report's 10,000)", report.read_sample, dataset)
         every = KEPT + "everyone_statistics"

@@ -91,29 +91,3 @@ def test_the_quick_commands_do_not_even_load_numpy_or_pinocchio():
     r = subprocess.run([sys.executable, "-c", _LEAN], capture_output=True, text=True, check=False)
     assert r.returncode == 0, r.stderr
     assert json.loads(r.stdout.strip().splitlines()[-1]) == []
-
-
-def test_an_import_in_the_background_imports_or_leaves_the_error_to_the_caller(
-    tmp_path, monkeypatch, capfd
-):
-    """``population`` imports its report's module while the workers compute: the module is then
-    loaded once, and an import that fails prints nothing there (the caller's own import says
-    why)."""
-    import pytest
-
-    from humanbody.cli._command import import_in_background
-
-    (tmp_path / "hb_probe_report.py").write_text("LOADED = 1\n")
-    (tmp_path / "hb_probe_broken.py").write_text("raise RuntimeError('broken on purpose')\n")
-    monkeypatch.syspath_prepend(str(tmp_path))
-    try:
-        import_in_background("hb_probe_report").join(10)
-        assert sys.modules["hb_probe_report"].LOADED == 1
-        import_in_background("hb_probe_broken").join(10)
-        assert "hb_probe_broken" not in sys.modules
-        assert capfd.readouterr() == ("", "")
-        with pytest.raises(RuntimeError, match="broken on purpose"):
-            import hb_probe_broken  # noqa: F401
-    finally:
-        for name in ("hb_probe_report", "hb_probe_broken"):
-            sys.modules.pop(name, None)

@@ -4,7 +4,6 @@ bounds it checks and the outputs it writes before any work, and the function tha
 from __future__ import annotations
 
 import argparse
-import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NoReturn
@@ -62,20 +61,3 @@ class Command:
         with output_dir(final, overwrite=args.overwrite, command=self.name) as tmp:
             args.output, args.final_output = tmp, final
             return int(self.run(args))
-
-
-def import_in_background(module: str) -> threading.Thread:
-    """Import ``module`` in a daemon thread (started; returned). A failure is left to the
-    import that needs it (it raises there, with its message), and an import still running
-    when that one starts is waited for by Python's import lock."""
-
-    def run() -> None:
-        import contextlib
-        import importlib
-
-        with contextlib.suppress(BaseException):
-            importlib.import_module(module)
-
-    thread = threading.Thread(target=run, name=f"import {module}", daemon=True)
-    thread.start()
-    return thread

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from humanbody import constants as defaults
 from humanbody.cli import _args, _output
-from humanbody.cli._command import Command, import_in_background
+from humanbody.cli._command import Command
 from humanbody.cli._errors import UsageError
 
 
@@ -128,11 +128,6 @@ def cmd_population(args: argparse.Namespace) -> int:
             "schema": COLUMNS,
             "summarised": SUMMARY_COLUMNS,
         }
-    if not args.no_report:
-        # the report's module and matplotlib (about 0.6 s) imported while the workers compute
-        import_in_background(
-            "humanbody.reports.population" if spine else "humanbody.reports.impact_population"
-        )
     aside = None
     if spine and not args.no_report and args.n >= defaults.POPULATION_SURROGATE_MIN_N:
         # the report's surrogate: its process imports scikit-learn while the workers compute
