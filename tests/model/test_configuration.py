@@ -15,7 +15,7 @@ from tests.subjects import ALL
 RNG = np.random.default_rng(7)
 
 
-def _one_a_joint(model: pin.Model) -> list[str]:
+def _joints_in_order(model: pin.Model) -> list[str]:
     """The model's joints in its own order (the universe left out)."""
     return [str(n) for n in list(model.names)[1:]]
 
@@ -37,7 +37,7 @@ def _by_hand(model: pin.Model, angles: np.ndarray, joints: list[str]) -> np.ndar
 def test_configurations_and_velocities_are_the_models_whether_copied_or_not(kind):
     robot = load_model(BUILDERS[kind](ALL[0]()))
     model = robot.model
-    joints = tuple(_one_a_joint(model))
+    joints = tuple(_joints_in_order(model))
     angles = RNG.uniform(-1.0, 1.0, (5, len(joints)))
     in_order = all(
         (model.joints[model.getJointId(n)].nq, model.joints[model.getJointId(n)].nv) == (1, 1)
@@ -66,7 +66,7 @@ def test_a_layout_that_is_not_the_models_is_always_copied():
     """Joints out of order, some joints missing, or a free root: a new array every time, so
     that the caller's array is never written through the result."""
     robot = load_model(BUILDERS["arm"](ALL[0]()))
-    joints = tuple(_one_a_joint(robot.model))
+    joints = tuple(_joints_in_order(robot.model))
     angles = RNG.uniform(-1.0, 1.0, (4, len(joints)))
     for names, values in (
         (joints[::-1], angles[:, ::-1]),
