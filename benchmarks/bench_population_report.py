@@ -26,7 +26,6 @@ report in X s") and by ``bench_population.py``.
 from __future__ import annotations
 
 import argparse
-import io
 import json
 import os
 import shutil
@@ -64,16 +63,11 @@ def _timed(rows: list, label: str, f, *args, **kwargs):
     return result
 
 
-def _png(fig) -> bytes:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=90)  # as files.save_figure
-    return buf.getvalue()
-
-
 def measure(dataset: Path) -> tuple[list, float, int]:
     """The pieces' (label, CPU s, wall s), the run's seconds and the dataset's subjects."""
     from threadpoolctl import threadpool_limits
 
+    from humanbody.files import render_figure
     from humanbody.reports import population as report
     from humanbody.spine import surrogate  # noqa: F401  (its import is timed apart, below)
     from humanbody.spine.surrogate_scale import DEFAULT_REPEATS
@@ -96,12 +90,12 @@ def measure(dataset: Path) -> tuple[list, float, int]:
             report.write_rows(Path(tmp) / "c.csv", ["x"], [[k, *v] for k, v in r.items()])
 
         _timed(rows, "the two CSV tables", tables)
-        _timed(rows, "distributions.png", lambda: _png(report.distribution_figure(scan)))
+        _timed(rows, "distributions.png", lambda: render_figure(report.distribution_figure(scan)))
         for against in ("height_m", "mass_kg"):
             _timed(
                 rows,
                 f"extremes_vs_{against.split('_')[0]}.png",
-                lambda a=against: _png(report.extremes_figure(sample, a, n=n, r=r)),
+                lambda a=against: render_figure(report.extremes_figure(sample, a, n=n, r=r)),
             )
         fit = "surrogate: the big fit and baselines"
         big = _timed(rows, fit, columns_surrogate, sample, repeats=0)
@@ -110,7 +104,7 @@ def measure(dataset: Path) -> tuple[list, float, int]:
         _, big_cpu, big_wall = rows[-1]
         label = f"surrogate: the 11/5 protocol, {DEFAULT_REPEATS} draws"
         rows.append((label, cpu - big_cpu, wall - big_wall))
-        _timed(rows, "surrogate_scale.png", lambda: _png(report.surrogate_figure(both)))
+        _timed(rows, "surrogate_scale.png", lambda: render_figure(report.surrogate_figure(both)))
         assert big.n_train == both.n_train
     return rows, float(summary["seconds"]), n
 

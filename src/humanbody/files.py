@@ -320,13 +320,18 @@ def _regular_target(path: str | Path) -> Path:
     return path
 
 
-def save_figure(figure: object, path: str | Path, *, dpi: int = 90) -> Path:
-    """Render a matplotlib ``Figure`` in memory (format from the suffix) and write it
-    atomically, like :func:`write_text`."""
-    path = _regular_target(path)
+def render_figure(figure: object, fmt: str = "png", *, dpi: int = 90) -> bytes:
+    """A matplotlib ``Figure`` rendered in memory, as :func:`save_figure` writes it."""
     buf = io.BytesIO()
-    figure.savefig(buf, format=path.suffix.lstrip(".") or "png", dpi=dpi)  # type: ignore[attr-defined]
-    return write_bytes(path, buf.getvalue())
+    figure.savefig(buf, format=fmt, dpi=dpi)  # type: ignore[attr-defined]
+    return buf.getvalue()
+
+
+def save_figure(figure: object, path: str | Path, *, dpi: int = 90) -> Path:
+    """Render a matplotlib ``Figure`` in memory (:func:`render_figure`, format from the
+    suffix) and write it atomically, like :func:`write_text`."""
+    path = _regular_target(path)
+    return write_bytes(path, render_figure(figure, path.suffix.lstrip(".") or "png", dpi=dpi))
 
 
 def write_bytes(path: str | Path, data: bytes) -> Path:
