@@ -142,7 +142,7 @@ class RobotModel:
         coordinate an angle, in order, no base): no second array of the record's size.
         """
         angles = np.atleast_2d(np.asarray(angles, dtype=float))
-        if not copy and base is None and _in_order(self.model, joints):
+        if not copy and base is None and _in_order(self, joints):
             return angles
         q = np.tile(pin.neutral(self.model), (angles.shape[0], 1))
         if base is not None:
@@ -165,7 +165,7 @@ class RobotModel:
         ``copy=False`` gives ``values`` itself when it is that array already (every velocity
         given, in order)."""
         values = np.atleast_2d(np.asarray(values, dtype=float))
-        if not copy and _in_order(self.model, joints):
+        if not copy and _in_order(self, joints):
             return values
         out = np.zeros((values.shape[0], self.model.nv))
         for col, name in enumerate(joints):
@@ -173,18 +173,10 @@ class RobotModel:
         return out
 
 
-def _in_order(model: pin.Model, joints: tuple[str, ...]) -> bool:
+def _in_order(robot: RobotModel, joints: tuple[str, ...]) -> bool:
     """Whether ``joints`` are the model's coordinates and velocities, one each, in order: then
     per-joint columns are the model's own configurations and velocities."""
-    if not len(joints) == model.nq == model.nv:
-        return False
-    for k, name in enumerate(joints):
-        if not model.existJointName(name):
-            return False
-        j = model.joints[model.getJointId(name)]
-        if (j.idx_q, j.nq, j.idx_v, j.nv) != (k, 1, k, 1):
-            return False
-    return True
+    return len(joints) == robot.model.nq == robot.model.nv and tuple(joints) == robot.joint_names
 
 
 def check_inertial(link: UrdfLink, label: str) -> None:

@@ -195,18 +195,14 @@ def differentiate(
     from scipy.interpolate import make_interp_spline
 
     n = len(t)
-    if n <= SPLINE_WINDOW + 2 * SPLINE_OVERLAP:
-        spline = make_interp_spline(t, q, k=k, axis=0)
-        v = spline.derivative(1)(t)
-        a = spline.derivative(2)(t) if k >= 2 else np.zeros_like(q)
-        return v, a
+    window = n if n <= SPLINE_WINDOW + 2 * SPLINE_OVERLAP else SPLINE_WINDOW  # one, or windows
     v, a = np.empty_like(q, dtype=float), np.empty_like(q, dtype=float)
-    for lo in range(0, n, SPLINE_WINDOW):
-        hi = min(lo + SPLINE_WINDOW, n)
+    for lo in range(0, n, window):
+        hi = min(lo + window, n)
         fit = slice(max(0, lo - SPLINE_OVERLAP), min(n, hi + SPLINE_OVERLAP))
         spline = make_interp_spline(t[fit], q[fit], k=k, axis=0)
         v[lo:hi] = spline.derivative(1)(t[lo:hi])
-        a[lo:hi] = spline.derivative(2)(t[lo:hi])
+        a[lo:hi] = spline.derivative(2)(t[lo:hi]) if k >= 2 else 0.0
     return v, a
 
 

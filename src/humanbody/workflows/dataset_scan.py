@@ -45,8 +45,10 @@ import numpy.typing as npt
 
 from humanbody.files import in_order
 
-#: Percentiles in the order of ``GroupStatistics.quantiles``: min, 1, 5, 50, 95, 99, max.
-QUANTILES = (0.0, 1.0, 5.0, 50.0, 95.0, 99.0, 100.0)
+#: The percentiles ``_summary.json`` and the report give.
+PERCENTILES = (1, 5, 50, 95, 99)
+#: Percentiles in the order of ``GroupStatistics.quantiles``: min, ``PERCENTILES``, max.
+QUANTILES = (0.0, *map(float, PERCENTILES), 100.0)
 #: Bins of the locating histogram: with 10^6 rows about 60 values a bin, of which at most
 #: two bins a percentile are read back.
 BINS = 16384

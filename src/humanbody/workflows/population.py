@@ -22,6 +22,7 @@ from humanbody.files import output_dir, write_parquet, write_text
 from humanbody.person.sampling import Population, PopulationPlan
 from humanbody.spine.fast import CROSS_CHECK_RTOL
 from humanbody.spine.population import COLUMNS, EXTREME_COLUMNS, analyse_chunk
+from humanbody.workflows.dataset_scan import PERCENTILES, scan_dataset
 
 
 def default_chunk(n: int, workers: int) -> int:
@@ -44,7 +45,6 @@ WORKER_TIMEOUT_S = 10.0
 #: Bytes of Parquet per subject, measured (about 110 B: 16 float64/int64 columns, compressed),
 #: with a margin, to refuse an ``--n`` the output disk cannot hold.
 BYTES_PER_SUBJECT = 200
-PERCENTILES = (1, 5, 50, 95, 99)
 
 
 @dataclass(frozen=True)
@@ -228,15 +228,12 @@ def summarise_dataset(parts: list[Path], summarised: Sequence[str] = EXTREME_COL
     its Pearson r with height and mass: ``workflows.dataset_scan.scan_dataset``, which reads
     one part at a time (the driver's memory does not grow with the population) and keeps its
     answer for the report that follows."""
-    from humanbody.workflows.dataset_scan import QUANTILES, scan_dataset
-
     everyone = scan_dataset(parts, summarised).groups["all"]
-    at = [QUANTILES.index(float(p)) for p in PERCENTILES]
     return {
-        "percentiles": {
+        "percentiles": {  # the quantiles between min and max
             name: {
-                f"p{p}": float(everyone.quantiles[name][i])
-                for p, i in zip(PERCENTILES, at, strict=True)
+                f"p{p}": float(v)
+                for p, v in zip(PERCENTILES, everyone.quantiles[name][1:-1], strict=True)
             }
             for name in summarised
         },
