@@ -8,6 +8,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -162,6 +164,74 @@ def test_id_figures_over_time_and_over_the_gait_cycle(tmp_path):
     assert len(hip.get_xdata()) == lf.CYCLE_POINTS
     np.testing.assert_allclose(hip.get_ydata()[[0, -1]], np.sin([0.8 * 7, 2.0 * 7]), atol=2e-3)
     assert "toe-off (67 %)" in caption_of(cycle)
+
+
+def _treadmill(cycles: int, period: float = 0.7, stance: float = 0.38):  # type: ignore[no-untyped-def]
+    """A plate under the foot at every step: strikes every ``period`` s from 0.2 s, each
+    stance lasting ``stance`` of the cycle but for a longer second one (toe-offs apart)."""
+    t = np.linspace(0.0, 0.2 + period * (cycles + 0.5), 20_001)
+    strikes = 0.2 + period * np.arange(cycles + 1)
+    share = np.full(cycles + 1, stance)
+    share[1] = stance + 0.04
+    on = np.zeros_like(t, dtype=bool)
+    for s, f in zip(strikes, share, strict=True):
+        on |= (t >= s) & (t < s + f * period)
+    return (t, np.where(on, 900.0, 0.0)), strikes, share
+
+
+@pytest.mark.parametrize("cycles", [2, 13])
+def test_many_gait_cycles_give_each_thin_their_mean_bold_and_one_legend_entry_a_coordinate(
+    cycles,
+):
+    """A treadmill trial's cycles: per coordinate one thin line a cycle, the mean over the
+    cycles bold (from three cycles with a band of one standard deviation), the legend one
+    entry a coordinate; the mean toe-off dashed, their range shaded; the layout holds."""
+    import warnings
+
+    from matplotlib.collections import PolyCollection
+
+    from humanbody.files import render_figure
+
+    stance, strikes, share = _treadmill(cycles)
+    t = stance[0]
+    cols = {
+        "hip_flexion_r_moment": np.sin(3 * t),
+        "hip_adduction_r_moment": np.cos(2 * t),
+        "knee_flexion_r_moment": t**2,
+    }
+    fig = lf.cycle_figure(t, cols, True, stance)
+    hip, knee = (ax for ax in fig.axes if ax.get_visible())
+    assert hip.get_title() == "hip" and knee.get_title() == "knee flexion (right)"
+    labels = [text.get_text() for text in hip.get_legend().get_texts()]
+    assert labels == ["hip flexion (right)", "hip adduction (right)"]
+    assert knee.get_legend() is None
+    p = np.linspace(0.0, 1.0, lf.CYCLE_POINTS)
+    # each cycle's curve from the functions themselves, at the strikes the force gives
+    curves = np.array([np.sin(3 * (a + p * (b - a))) for a, b in itertools.pairwise(strikes)])
+    thin = [ln for ln in _data_lines(hip) if ln.get_linewidth() < 1]
+    assert len(thin) == 2 * cycles
+    (mean,) = [ln for ln in _data_lines(hip) if ln.get_label() == "hip flexion (right)"]
+    np.testing.assert_allclose(mean.get_ydata(), curves.mean(axis=0), atol=3e-3)
+    bands = [c for c in hip.collections if isinstance(c, PolyCollection)]
+    if cycles >= 3:
+        lo = curves.mean(axis=0) - curves.std(axis=0, ddof=1)
+        band = bands[0].get_paths()[0].vertices[:, 1]
+        np.testing.assert_allclose(band.min(), lo.min(), atol=3e-3)
+    else:
+        assert not bands  # two cycles: no standard deviation drawn
+    toe = 100 * share[:cycles]
+    dashed = [
+        ln for ln in hip.get_lines() if ln.get_linestyle() == "--" and len(ln.get_xdata()) == 2
+    ]
+    assert len(dashed) == 1
+    # the events are found between samples 0.5 ms apart: within 0.2 % of a 0.7 s cycle
+    np.testing.assert_allclose(dashed[0].get_xdata()[0], toe.mean(), atol=0.2)
+    text = caption_of(fig)
+    assert f"{cycles} cycle(s)" in text and f"mean toe-off ({toe.mean():.0f} %, of {cycles}" in text
+    assert ("each 0.7-0.7 s long" in text) == (cycles > lf.MAX_LISTED_CYCLES)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the constrained layout says when it collapses
+        render_figure(fig)
 
 
 def test_id_figures_without_stance_or_a_full_cycle(tmp_path):

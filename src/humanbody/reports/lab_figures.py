@@ -37,6 +37,8 @@ Array = npt.NDArray[np.float64]
 CONTACT_THRESHOLD_N = 20.0
 #: Points of a gait cycle in the cycle figure (0, 1, ..., 100 %).
 CYCLE_POINTS = 101
+#: A gait-cycle figure's caption lists each cycle's times up to this many cycles.
+MAX_LISTED_CYCLES = 4
 #: Joint groups in the order the panels take them (others follow in the order met).
 GROUP_ORDER = (
     "pelvis",
@@ -431,8 +433,14 @@ def cycle_figure(
     per_kg: bool,
     stance: tuple[Array, Array],
 ) -> Figure | None:
-    """The net joint moments over each gait cycle in percent (None with no full cycle): one
-    line style per cycle, the toe-off of each marked."""
+    """The net joint moments over each gait cycle in percent (None with no full cycle).
+
+    One cycle: a line per coordinate and its toe-off marked. Several (a treadmill trial has
+    dozens): each cycle a thin line in its coordinate's colour, over them the mean across the
+    cycles in the coordinate's line style and marker, with a band of one standard deviation
+    (``ddof=1``) from three cycles; the mean toe-off marked, the range of the toe-offs shaded.
+    The legends name the coordinates only, so that they stay one entry a coordinate.
+    """
     t = np.asarray(t, dtype=float)
     strikes, offs = foot_events(*stance)
     cycles = gait_cycles(t, strikes)
@@ -449,27 +457,31 @@ def cycle_figure(
     for a, b in cycles:
         off = [o for o in offs if a < o < b]
         toe_offs.append(100 * (off[0] - a) / (b - a) if off else None)
+    found = [o for o in toe_offs if o is not None]
+    many = len(cycles) > 1
     for ax, (group, series, ylabel) in zip(axes, panels, strict=True):
         for i, (name, y) in enumerate(series):
-            for c, (a, b) in enumerate(cycles):
-                st = style.series(i, CYCLE_POINTS)
-                if c:
-                    st |= {"linestyle": style.LINESTYLES[(i + c) % len(style.LINESTYLES)]}
-                drawn, note = _drawn(y)
-                text = _series_label(name) + note
-                ax.plot(
-                    percent,
-                    np.interp(a + percent / 100 * (b - a), t, drawn),
-                    label=text if len(cycles) == 1 else f"{text}, cycle {c + 1}",
-                    **st,
-                )
-        for off in toe_offs:
-            if off is not None:
-                ax.axvline(off, color="k", ls="--", lw=0.8)
+            drawn, note = _drawn(y)
+            curves = np.array([np.interp(a + percent / 100 * (b - a), t, drawn) for a, b in cycles])
+            look = style.series(i, CYCLE_POINTS)
+            if many:
+                for curve in curves:
+                    ax.plot(percent, curve, color=look["color"], lw=0.7, alpha=0.35)
+                if len(cycles) >= 3:
+                    mean, sd = curves.mean(axis=0), curves.std(axis=0, ddof=1)
+                    ax.fill_between(
+                        percent, mean - sd, mean + sd, color=look["color"], alpha=0.15, lw=0
+                    )
+                look |= {"lw": 2.0}
+            ax.plot(percent, curves.mean(axis=0), label=_series_label(name) + note, **look)
+        if many and len(found) > 1:
+            ax.axvspan(min(found), max(found), color="k", alpha=0.08, lw=0)
+        for off in [float(np.mean(found))] if many and found else found:
+            ax.axvline(off, color="k", ls="--", lw=0.8)
         ax.axhline(0, color="k", lw=0.5)
         ax.set_ylabel(style.label(ylabel))
         style.grid(ax)
-        if len(ax.get_lines()) - 1 - sum(o is not None for o in toe_offs) > 1:
+        if len(series) > 1:
             style.title(ax, group, fontsize=10)
             style.legend_outside(ax)
         else:
@@ -477,16 +489,40 @@ def cycle_figure(
         ax.set_xlim(0, 100)
     for ax in axes[-cols:]:
         ax.set_xlabel(style.label("gait_cycle"))
-    spans = ", ".join(f"{a:.3g}-{b:.3g} s" for a, b in cycles)
-    offs_text = ", ".join(f"{o:.0f} %" for o in toe_offs if o is not None) or "not in the cycle"
     style.title(fig, "Net joint moments over the gait cycle")
-    style.caption(
-        fig,
+    style.caption(fig, _cycle_caption(per_kg, cycles, toe_offs))
+    return fig
+
+
+def _cycle_caption(
+    per_kg: bool, cycles: Sequence[tuple[float, float]], toe_offs: Sequence[float | None]
+) -> str:
+    found = [o for o in toe_offs if o is not None]
+    if len(cycles) <= MAX_LISTED_CYCLES:
+        spans = ", ".join(f"{a:.3g}-{b:.3g} s" for a, b in cycles)
+    else:
+        lengths = [b - a for a, b in cycles]
+        spans = (
+            f"{cycles[0][0]:.3g}-{cycles[-1][1]:.3g} s, each {min(lengths):.3g}-"
+            f"{max(lengths):.3g} s long"
+        )
+    if len(cycles) == 1:
+        offs_text = f"toe-off ({found[0]:.0f} %)" if found else "toe-off (not in the cycle)"
+        shown = ""
+    else:
+        if not found:
+            offs_text = "toe-off (not in the cycles)"
+        else:
+            offs_text = f"the mean toe-off ({np.mean(found):.0f} %, of {len(found)} cycles)"
+            if len(found) > 1:
+                offs_text += f", shaded: their range ({min(found):.0f}-{max(found):.0f} %)"
+        band = ", the band one standard deviation" if len(cycles) >= 3 else ""
+        shown = f"; thin lines: each cycle, bold: their mean{band}"
+    return (
         f"{_moments_caption(per_kg, residuals=False)}; {len(cycles)} cycle(s), foot strike to "
         f"foot strike of the foot on the plate ({spans}), from its vertical force rising "
-        f"through {CONTACT_THRESHOLD_N:g} N; dashed: toe-off ({offs_text})",
+        f"through {CONTACT_THRESHOLD_N:g} N{shown}; dashed: {offs_text}"
     )
-    return fig
 
 
 def id_figures(
