@@ -35,7 +35,7 @@
                 <site name="ankle_link" pos="0 0 0" />
                 <body name="foot" pos="0.0 0.0 0.0" euler="1.5707963267948966 -1.5707963267948966 0.0">
                   <inertial pos="0.1145402139574957 0.0 0.0" mass="1.0275" fullinertia="0.0010633586423195141 0.004567753314682727 0.004151151307572115 0.0 0.0 0.0" />
-                  <joint name="ankle_dorsiflexion_r" type="hinge" axis="0.0 0.0 1.0" pos="0 0 0" range="-0.8726646259971648 0.3490658503988659" />
+                  <joint name="ankle_dorsiflexion_r" type="hinge" axis="0.0 0.0 1.0" pos="0 0 0" range="-0.8726646259971648 0.8726646259971648" />
                   <site name="foot" pos="0 0 0" />
                   <geom name="foot_visual_0" type="box" size="0.06485855829982769 0.022747515490328434 0.04549503098065687" pos="0.06485855829982769 0.0 0.0" euler="0.0 0.0 0.0" rgba="0.93 0.76 0.64 1.0" contype="0" conaffinity="0" group="1" mass="0" />
                   <geom name="foot_visual_1" type="sphere" size="0.022747515490328434" pos="0.0 0.0 0.0" euler="0.0 0.0 0.0" rgba="0.75 0.2 0.2 1.0" contype="0" conaffinity="0" group="1" mass="0" />

@@ -198,7 +198,7 @@
     <child link="foot" />
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 -1.5707963267948966 0.0" />
     <axis xyz="0.0 0.0 1.0" />
-    <limit lower="-0.8726646259971648" upper="0.3490658503988659" effort="1000.0" velocity="20.0" />
+    <limit lower="-0.8726646259971648" upper="0.8726646259971648" effort="1000.0" velocity="20.0" />
   </joint>
   <joint name="toe_extension_r" type="revolute">
     <parent link="foot" />

@@ -120,7 +120,11 @@ def test_ankle_offset_is_written_and_limits_are_about_the_standing_foot():
     assert meta.thesis_signs == {"knee_flexion_r": -1.0, "ankle_dorsiflexion_r": 1.0}
     robot = load_model(chain)
     lo, hi = np.degrees(robot.limits("ankle_dorsiflexion_r"))
-    assert (lo, hi) == pytest.approx((-50, 20))
+    # the gait leg: RajagopalLaiUhlrich2023's range, which running stays within (Hamner's run:
+    # 33 deg); the thesis variant: AAOS's passive 20 deg
+    assert (lo, hi) == pytest.approx((-50, 50))
+    thesis = load_model(build_leg(adult_male_50th(), variant="thesis"))
+    assert np.degrees(thesis.limits("ankle_dorsiflexion_r")) == pytest.approx((-50, 20))
 
 
 def test_positive_dorsiflexion_lifts_the_toes_and_positive_flexion_moves_forward():

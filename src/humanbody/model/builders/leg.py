@@ -49,6 +49,15 @@ DEFAULT_VARIANT = "gait"
 #: reaches 1.06 deg of hyperextension, standing knees 5.6 deg), flexion 135 [AAOS1965]_.
 GAIT_KNEE_LIMITS = (-10.0, 135.0)
 GAIT_KNEE_SOURCE = "gait2392 knee_angle_r (hyperextension 10) [Delp1990]; AAOS1965 (flexion 135)"
+#: Ankle limits of the gait leg [deg]: the ankle_angle_r range of RajagopalLaiUhlrich2023
+#: (opensim-models: Rajagopal et al. 2016 with Lai et al. 2017 and Uhlrich et al. 2022), -50 ..
+#: 50 deg; plantarflexion 50 is AAOS1965's too. AAOS1965's dorsiflexion of 20 deg is the
+#: passive range with the knee extended: Hamner's subject02 run in opensim-models reaches
+#: 26 deg in OpenSim's own IK and 33 deg in ours (our zero is the standing foot, 7 deg from
+#: OpenSim's there), which a 20 deg stop (and Rajagopal 2016's 30) clamped. The thesis variant
+#: keeps AAOS1965's -50 .. 20.
+GAIT_ANKLE_LIMITS = (-50.0, 50.0)
+GAIT_ANKLE_SOURCE = "RajagopalLaiUhlrich2023 ankle_angle_r; AAOS1965 (plantarflexion 50)"
 #: Hip rotation limits [deg]: Rajagopal 2016's hip_rotation_r range (-40 .. 40 deg).
 HIP_ROTATION_LIMITS = (-40.0, 40.0)
 HIP_ROTATION_SOURCE = "Rajagopal2016 hip_rotation_r"
@@ -182,8 +191,8 @@ def _leg_steps(sfx: str, variant: str, lengths: tuple[float, float, float], segm
             "foot",
             l_foot / 2,
             0.0,
-            (-50, 20),
-            AAOS,
+            (-50, 20) if variant == "thesis" else GAIT_ANKLE_LIMITS,
+            AAOS if variant == "thesis" else GAIT_ANKLE_SOURCE,
             foot.inertial("z"),
             plate_visuals(l_foot / 2, foot.radius, foot_width),
             offset=ANKLE_OFFSET,
