@@ -58,6 +58,33 @@ def _ik(n: int = 40, floating: bool = True) -> IKResult:
     )
 
 
+@pytest.mark.parametrize("where", [0.02, 0.5, 0.98])
+def test_the_worst_markers_name_stays_inside_its_panel_wherever_the_peak_is(where):
+    """The largest error's annotation is drawn inside the panel, also for a peak near the
+    trial's end (it ran into the legend beside the panel on a 10 s run, peak at 8.9 s)."""
+    import dataclasses
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.text import Annotation
+
+    res = _ik(200)
+    k = round(where * (len(res.t) - 1))
+    largest = np.array(res.max_error)
+    largest[k] = 0.05
+    worst = list(res.worst_marker)
+    worst[k] = "R.Heel"
+    res = dataclasses.replace(res, max_error=largest, worst_marker=tuple(worst))
+    fig = lf.marker_error_figure(res)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    top = fig.axes[0]
+    (note,) = [c for c in top.get_children() if isinstance(c, Annotation)]
+    assert note.get_text().startswith("R.Heel: 50.0 mm")
+    inner, box = top.get_window_extent(renderer), note.get_window_extent(renderer)
+    assert inner.x0 <= box.x0 and box.x1 <= inner.x1, (box, inner)
+
+
 def _data_lines(ax):  # type: ignore[no-untyped-def]
     """The lines of a panel that carry data (not the zero line or event marks)."""
     return [line for line in ax.get_lines() if len(line.get_xdata()) > 2]

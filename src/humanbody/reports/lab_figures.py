@@ -216,13 +216,17 @@ def marker_error_figure(result: IKResult) -> Figure:
     ok = np.isfinite(largest)
     if ok.any():
         k = int(np.nanargmax(largest))
+        # a peak in the last quarter of the trial is named on its left, inside the panel
+        late = len(t) > 1 and t[k] - t[0] > 0.75 * (t[-1] - t[0])
         top.annotate(
             f"{result.worst_marker[k]}: {largest[k]:.1f} mm at {t[k]:.3g} s",
             (t[k], largest[k]),
-            xytext=(8, -4),
+            xytext=(-8 if late else 8, -4),
             textcoords="offset points",
             fontsize=style.SMALL,
+            ha="right" if late else "left",
             va="top",
+            bbox={"boxstyle": "square,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.85},
             arrowprops={"arrowstyle": "-", "lw": 0.6},
         )
     top.set_ylim(bottom=0)
