@@ -25,6 +25,11 @@ class TrimmedFramesWarning(HumanbodyWarning):
     that the fit uses is missing."""
 
 
+class MarkerZerosWarning(HumanbodyWarning):
+    """Marker samples at exactly (0, 0, 0) were read as missing: how motion-capture exports
+    write a marker they did not track, not a position."""
+
+
 class ExportWarning(HumanbodyWarning):
     """An exported model lacks something humanbody could not find in its URDF (springs,
     muscles of a URDF without a ``<humanbody>`` element)."""

@@ -81,3 +81,18 @@ def test_ik_and_id_write_their_figures_beside_the_data_unless_told_not_to(tmp_pa
     assert {p.name for p in tmp_path.glob("m*.png")} == {"m.png", "m_gait_cycle.png"}
     assert run_main([*id_, "--no-figures", "-o", str(tmp_path / "n.sto")])[0] == 0
     assert not list(tmp_path.glob("n*.png"))
+    # The same loads without --lab-axes: OpenSim's y-up lab read as our z-up world. Refused,
+    # naming the plate's mean reaction over its loaded samples, from the .mot itself.
+    import re
+
+    import numpy as np
+
+    grf = np.loadtxt(DATA / "subject01_walk1_grf.mot", skiprows=7)
+    right = grf[:, 1:4]  # ground_force_vx, vy, vz of the right foot's plate
+    mean = right[np.linalg.norm(right, axis=1) > 50.0].mean(axis=0)
+    result = run_main([*id_[:-2], "--no-figures", "-o", str(tmp_path / "y.sto")])
+    assert_bad_input(result, "deg from up in our z-up world, mostly along +y")
+    said = re.search(r"\((-?\d+), (-?\d+), (-?\d+)\) N\)", result[2])
+    assert said is not None and np.allclose([float(v) for v in said.groups()], mean, atol=0.5)
+    assert "--lab-axes X,Y,Z (opensim" in result[2]
+    assert not (tmp_path / "y.sto").exists()

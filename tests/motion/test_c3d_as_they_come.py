@@ -133,7 +133,7 @@ def _labelled_c3d(path, labels):
     c3d["parameters"]["POINT"]["LABELS"]["value"] = list(labels)
     c3d["parameters"]["POINT"]["UNITS"]["value"] = ["mm"]
     xyz = np.ones((4, len(labels), 10))
-    xyz[:3] *= np.arange(len(labels))[None, :, None] * 10.0
+    xyz[:3] *= np.arange(len(labels))[None, :, None] * 10.0 + 5.0  # none at (0, 0, 0): missing
     c3d["data"]["points"] = xyz
     c3d.write(str(path))
     return path
@@ -153,7 +153,7 @@ def test_vicon_subject_prefixes_are_taken_off_to_find_the_used_markers(tmp_path)
     ):
         data = read_markers(path, used=["ASISr", "ASISl"])
     assert data.names == ("boite:gauche_ext", "ASISr", "ASISl", "KNEr")
-    np.testing.assert_allclose(data.xyz[0, 1], [0.01, 0.01, 0.01])
+    np.testing.assert_allclose(data.xyz[0, 1], [0.015, 0.015, 0.015])
     # Two subjects each with the marker: refused, naming both prefixes.
     two = _labelled_c3d(tmp_path / "two.c3d", ["A:ASISr", "B:ASISr", "A:ASISl"])
     with pytest.raises(MarkerError, match=r"found under two subjects' prefixes \(A:, B:\)"):

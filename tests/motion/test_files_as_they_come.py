@@ -13,7 +13,7 @@ from humanbody.exceptions import MarkerError
 from humanbody.motion.markers import read_markers
 from humanbody.motion.opensim_table import read_table
 from humanbody.motion.timebase import printed_decimals, uniform_grid
-from humanbody.warnings import InputColumnsWarning, TrimmedFramesWarning
+from humanbody.warnings import InputColumnsWarning, MarkerZerosWarning, TrimmedFramesWarning
 from tests._cli import assert_bad_input, run_main
 from tests.cli.test_bad_numbers import _trc
 from tests.motion.test_ik import MODELS
@@ -135,12 +135,12 @@ def test_c3d_gaps_of_unused_markers_are_not_judged_and_the_edges_are_trimmed():
 def test_used_markers_the_file_lacks_or_never_records_are_refused(tmp_path):
     with pytest.raises(MarkerError, match="marker 'RKNE': used by the fit but not in the file"):
         read_markers(C3D, used=("RASI", "RKNE"))
-    xyz = np.zeros((4, 2, 3))
+    xyz = np.full((4, 2, 3), 0.5)  # anywhere but (0, 0, 0), which reads as missing
     xyz[:, 1] = np.nan
     trc = _trc(tmp_path / "never.trc", xyz, ["A", "B"])
     with pytest.raises(MarkerError, match=r"B: missing in every frame \(all 4\), and the fit"):
         read_markers(trc, used=("A", "B"))
-    apart = np.zeros((4, 2, 3))
+    apart = np.full((4, 2, 3), 0.5)
     apart[2:, 0] = np.nan
     apart[:2, 1] = np.nan
     trc = _trc(tmp_path / "apart.trc", apart, ["A", "B"])
@@ -153,7 +153,7 @@ def test_ik_refuses_a_used_marker_that_never_appears(tmp_path):
     sets = tmp_path / "s.toml"
     sets.write_text('[markers.A]\nframe = "head"\noffset = [0, 0, 0]\n'
                     '[markers.B]\nframe = "head"\noffset = [0, 0.1, 0]\n')  # fmt: skip
-    xyz = np.zeros((4, 3, 3))
+    xyz = np.full((4, 3, 3), 0.5)
     xyz[:, 1] = np.nan
     trc = _trc(tmp_path / "never.trc", xyz, ["A", "B", "C"])
     argv = ["ik", MODELS / "spine_default.urdf", "--markers", trc, "--marker-set", sets]
@@ -163,7 +163,7 @@ def test_ik_refuses_a_used_marker_that_never_appears(tmp_path):
 def test_an_interior_gap_after_trimming_is_refused_in_one_line_naming_the_files_frames(tmp_path):
     """Frames 1-2 trimmed (B missing), then A missing in frames 5-16 (0.12 s > 0.1 s): the
     refusal names the file's frames, and is the only line (no trimming line before it)."""
-    xyz = np.zeros((20, 2, 3))
+    xyz = np.full((20, 2, 3), 0.5)
     xyz[:2, 1] = np.nan
     xyz[4:16, 0] = np.nan
     trc = _trc(tmp_path / "gap.trc", xyz, ["A", "B"])
@@ -290,3 +290,29 @@ def test_ik_and_cases_refuse_bad_input_in_one_line_and_write_nothing(tmp_path):
     status, _, err = run_main(["cases", "--frame", "sideways", "-o", folder])
     assert status == 2 and "--frame: invalid choice: 'sideways'" in err
     assert not folder.exists()
+
+
+def test_markers_at_exactly_zero_are_read_as_missing_and_said(tmp_path):
+    """(0, 0, 0) is how exports write a marker they did not track (Hamner's running trial in
+    opensim-models has L.Bicep at zero in all its 600 frames; fitted as a position it pulled
+    the whole body's fit to 240 mm RMS): read as missing, in one line with the counts. A
+    2-frame run of zeros is a gap the spline fills; a marker at zero throughout is refused
+    when the fit uses it; a single coordinate at zero is a position."""
+    t = np.arange(20) / 100.0
+    xyz = np.empty((20, 3, 3))
+    xyz[:, 0] = np.column_stack([0.3 + 0.5 * t, 0.1 + 0 * t, 0.9 - 0.2 * t])  # straight line
+    xyz[:, 1] = 0.0
+    xyz[:, 2] = np.column_stack([0 * t, 0.2 + t, 1.0 + 0 * t])  # x = 0 on the lab's plane
+    truth = xyz[:, 0].copy()
+    xyz[5:7, 0] = 0.0
+    trc = _trc(tmp_path / "zeros.trc", xyz, ["A", "B", "C"])
+    with pytest.warns(
+        MarkerZerosWarning,
+        match=r"read as missing, at exactly \(0, 0, 0\): B in 20 of 20 frames, A in 2 of 20",
+    ):
+        data = read_markers(trc, allow_gaps=True)
+    assert np.isnan(data.xyz[:, 1]).all()
+    np.testing.assert_allclose(data.xyz[:, 0], truth, atol=1e-12)  # the gap filled on the line
+    np.testing.assert_array_equal(data.xyz[:, 2], xyz[:, 2])
+    with pytest.warns(MarkerZerosWarning), pytest.raises(MarkerError, match="B: missing in every"):
+        read_markers(trc, used=("A", "B"))

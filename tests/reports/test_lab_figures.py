@@ -85,6 +85,31 @@ def test_the_worst_markers_name_stays_inside_its_panel_wherever_the_peak_is(wher
     assert inner.x0 <= box.x0 and box.x1 <= inner.x1, (box, inner)
 
 
+def test_forty_markers_bars_keep_their_names_apart():
+    """The bars' panel grows with the markers: 40 markers' names (Hamner's full-body set has
+    39) do not overlap (they did, at a fixed 2.9 in panel)."""
+    import dataclasses
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    res = _ik(30)
+    names = [f"M{k:02d}.Marker" for k in range(40)]
+    errors = np.tile(np.linspace(0.002, 0.05, 40), (30, 1))
+    res = dataclasses.replace(
+        res,
+        marker_errors=errors,
+        marker_set=MarkerSet(tuple(Marker(m, "root", (0.0, 0.0, 0.0)) for m in names), "t"),
+    )
+    fig = lf.marker_error_figure(res)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    labels = [t for t in fig.axes[1].get_yticklabels() if t.get_text()]
+    assert len(labels) == 40
+    boxes = sorted((t.get_window_extent(renderer) for t in labels), key=lambda b: b.y0)
+    assert all(low.y1 <= high.y0 for low, high in itertools.pairwise(boxes))
+
+
 def _data_lines(ax):  # type: ignore[no-untyped-def]
     """The lines of a panel that carry data (not the zero line or event marks)."""
     return [line for line in ax.get_lines() if len(line.get_xdata()) > 2]

@@ -21,7 +21,7 @@ import numpy.typing as npt
 from humanbody.constants import MAX_GAP_LIMIT_S
 from humanbody.exceptions import InputFileError, MarkerError
 from humanbody.motion.timebase import uniform_grid
-from humanbody.warnings import InputColumnsWarning, TrimmedFramesWarning
+from humanbody.warnings import InputColumnsWarning, MarkerZerosWarning, TrimmedFramesWarning
 
 #: Length units a marker file may state: how many make a metre (dividing rounds once).
 UNITS = {"mm": 1000.0, "cm": 100.0, "m": 1.0}
@@ -76,7 +76,8 @@ def read_markers(
     read).
 
     A gap is a run of frames in which a marker is missing (empty or NaN in a TRC; NaN or a
-    negative residual in a C3D); it lasts (missing frames) / rate seconds. Gaps inside the
+    negative residual in a C3D; at exactly (0, 0, 0) in either, said in a
+    ``MarkerZerosWarning``); it lasts (missing frames) / rate seconds. Gaps inside the
     recording up to ``max_gap_s`` are filled by a cubic spline (scipy's ``CubicSpline``, not-a-
     knot) through the marker's recorded samples. Gaps at the start or end are never
     extrapolated: they stay NaN if no longer than ``max_gap_s``.
@@ -121,6 +122,7 @@ def read_markers(
         _check_frames(src, "POINT", xyz.shape[0], max_frames)
     else:
         raise InputFileError(src, f"marker file type {suffix or '(none)'!r}: expected .trc or .c3d")
+    _zeros_missing(src, names, xyz)
     _check_coordinates(src, names, t, xyz)
     if used is None:
         xyz, filled = _fill_gaps(src, names, t, xyz, rate, max_gap_s, allow_gaps)
@@ -254,6 +256,25 @@ def _describe(
     more = f" (and {others} more used markers)" if others else ""
     return (
         f"frames {a + 1}-{b + 1} (t = {t[a]:.6g}-{t[b]:.6g} s), where {names[m]}{more} is missing"
+    )
+
+
+def _zeros_missing(src: str, names: list[str], xyz: npt.NDArray[np.float64]) -> None:
+    """Samples at exactly (0, 0, 0) made missing (NaN), in place, and said in one line: a
+    tracker's blank (Hamner's running trial in opensim-models has L.Bicep at zero in all its
+    600 frames, which OpenSim's IK setup leaves out), never a measured position."""
+    zero = (xyz == 0.0).all(axis=2)  # (N, M)
+    if not zero.any():
+        return
+    xyz[zero] = np.nan
+    counts = zero.sum(axis=0)
+    hit = [m for m in np.argsort(-counts, kind="stable") if counts[m]]
+    listed = ", ".join(f"{names[m]} in {counts[m]} of {len(xyz)} frames" for m in hit[:5])
+    more = f" (and {len(hit) - 5} more markers)" if len(hit) > 5 else ""
+    warnings.warn(
+        f"{src}: read as missing, at exactly (0, 0, 0): {listed}{more}",
+        MarkerZerosWarning,
+        stacklevel=3,
     )
 
 

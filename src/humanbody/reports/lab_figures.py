@@ -39,6 +39,8 @@ CONTACT_THRESHOLD_N = 20.0
 CYCLE_POINTS = 101
 #: A gait-cycle figure's caption lists each cycle's times up to this many cycles.
 MAX_LISTED_CYCLES = 4
+#: Height of a marker's row in the marker-error figure's bars [in] (its 7 pt label and a gap).
+BAR_ROW_IN = 0.16
 #: Joint groups in the order the panels take them (others follow in the order met).
 GROUP_ORDER = (
     "pelvis",
@@ -209,8 +211,10 @@ def marker_error_figure(result: IKResult) -> Figure:
     rms = np.asarray(result.rms_error, dtype=float) * 1000
     largest = np.asarray(result.max_error, dtype=float) * 1000
     names = [m.name for m in result.marker_set.markers]
-    fig = style.figure(12, 7.2)
-    top, low = fig.subplots(2, 1, height_ratios=(3, 2))
+    # The bars' panel grows with the markers (7 pt labels a row apart), from 2.6 in for 16.
+    low_in = max(2.6, BAR_ROW_IN * len(names))
+    fig = style.figure(12, 4.6 + low_in)
+    top, low = fig.subplots(2, 1, height_ratios=(3.9, low_in))
     top.plot(t, rms, label="RMS over the markers", **style.series(0, len(t)))
     top.plot(t, largest, label="largest (its marker named at the peak)", **style.series(1, len(t)))
     ok = np.isfinite(largest)

@@ -34,6 +34,7 @@ from humanbody.dynamics.kinematics import frame_positions
 from humanbody.exceptions import InvalidOption
 from humanbody.model.pinocchio import RobotModel, load_model
 from humanbody.motion.lab_axes import LabAxes
+from humanbody.motion.load_data import GROUND_NAMES
 from humanbody.motion.loads import ExternalLoads
 from humanbody.motion.motion import base_motion, motion_from_trajectory
 from humanbody.workflows.angles import AngleFile
@@ -244,7 +245,61 @@ def read_id_loads(
     read = read_loads(loads, platform_bodies=platforms or None)
     read = _loads_in_world(robot, read, coordinate_map, lab_axes)
     read.check_bodies(body_names(robot))
+    if Path(loads).suffix.lower() in (".c3d", ".xml"):  # force plates: ground reactions
+        _check_reactions_up(read, loads, stated=lab_axes is not None)
     return read
+
+
+#: A ground reaction counts as loaded above this force [N] (the usual plate threshold, 20 N,
+#: with a margin for the plates' noise).
+LOADED_N = 50.0
+#: A loaded ground reaction's mean must point within this angle of our world's up [deg]: a
+#: walk's or a run's shear stays within about 20 deg of the vertical force.
+REACTION_FROM_UP_DEG = 45.0
+
+
+def _check_reactions_up(loads: ExternalLoads, path: str | Path, *, stated: bool) -> None:
+    """Each force plate's reaction (a C3D's plates, an OpenSim ExternalLoads file's forces in
+    ground), averaged over its loaded samples, points up in our z-up world; otherwise the lab's
+    axes are not ours: refused when ``--lab-axes`` was not given (a y-up lab read as z-up gave
+    moments a hundred times off, exit 0), said in one line when it was. Only a reaction of a
+    steady direction is judged (its mean at least half its mean size: a foot's is about 0.95).
+
+    Raises:
+        InvalidOption: A reaction more than ``REACTION_FROM_UP_DEG`` from up, lab axes not
+            given.
+    """
+    axes = ("+x", "-x", "+y", "-y", "+z", "-z")
+    for load in loads.loads:
+        if load.force_frame not in GROUND_NAMES:
+            continue
+        force = np.asarray(load.force, dtype=float)
+        size = np.linalg.norm(force, axis=1)
+        loaded = size > LOADED_N
+        if not loaded.any():
+            continue
+        mean = force[loaded].mean(axis=0)
+        steady = float(np.linalg.norm(mean))
+        if steady < 0.5 * float(size[loaded].mean()):
+            continue
+        angle = float(np.degrees(np.arccos(np.clip(mean[2] / steady, -1.0, 1.0))))
+        if angle <= REACTION_FROM_UP_DEG:
+            continue
+        k = int(np.argmax(np.abs(mean)))
+        told = (
+            f"--loads {path}: {load.name}'s ground reaction points {angle:.0f} deg from up in "
+            f"our z-up world, mostly along {axes[2 * k + int(mean[k] < 0)]} (its mean over "
+            f"{int(loaded.sum())} loaded samples: ({mean[0]:.0f}, {mean[1]:.0f}, "
+            f"{mean[2]:.0f}) N)"
+        )
+        if not stated:
+            raise InvalidOption(
+                f"{told}: give the lab's axes, --lab-axes X,Y,Z (opensim = x,-z,y: a y-up "
+                "lab with x forward)"
+            )
+        from humanbody.warnings import ExternalLoadsWarning
+
+        warnings.warn(f"{told}, with the lab axes given", ExternalLoadsWarning, stacklevel=3)
 
 
 def _loads_cutoff(
