@@ -25,6 +25,11 @@ class TrimmedFramesWarning(HumanbodyWarning):
     that the fit uses is missing."""
 
 
+class LabAxesWarning(HumanbodyWarning):
+    """The data do not look like our z-up world's: a fitted pelvis far from upright, as a
+    y-up lab read without ``--lab-axes`` gives."""
+
+
 class MarkerZerosWarning(HumanbodyWarning):
     """Marker samples at exactly (0, 0, 0) were read as missing: how motion-capture exports
     write a marker they did not track, not a position."""

@@ -96,3 +96,34 @@ def test_ik_and_id_write_their_figures_beside_the_data_unless_told_not_to(tmp_pa
     assert said is not None and np.allclose([float(v) for v in said.groups()], mean, atol=0.5)
     assert "--lab-axes X,Y,Z (opensim" in result[2]
     assert not (tmp_path / "y.sto").exists()
+
+
+def test_ik_reads_the_markers_in_the_static_trials_lab_axes_and_says_a_lying_pelvis(tmp_path):
+    """Without --lab-axes, ik takes the lab axes scale read the static trial in (the
+    calibrated set's lab_axes), says so, and fits as with them given. Given our own axes on
+    OpenSim's y-up lab, the fitted pelvis lies on its side: said in one line with its lean,
+    the lean recomputed here from the written base pose."""
+    import numpy as np
+    import pinocchio as pin
+
+    from humanbody.motion.opensim_table import read_table
+
+    urdf = tmp_path / "s.urdf"
+    argv = ["scale", "leg", *BASE, "--mass", "72.6", "--floating-base", "-o", str(urdf)]
+    assert run_main(argv)[0] == 0
+    ik = ["ik", str(urdf), "--markers", str(WALK), "--floating-base", "--no-figures"]
+    status, _, err = run_main([*ik, "-o", str(tmp_path / "a.mot")])
+    assert status == 0, err
+    assert "its static trial's lab axes, x,-z,y" in err and "leans" not in err
+    assert run_main([*ik, "--lab-axes", "opensim", "-o", str(tmp_path / "b.mot")])[0] == 0
+    assert (tmp_path / "a.mot").read_bytes() == (tmp_path / "b.mot").read_bytes()
+    status, _, err = run_main([*ik, "--lab-axes", "x,y,z", "-o", str(tmp_path / "c.mot")])
+    assert status == 0, err
+    table = read_table(tmp_path / "c.mot")
+    values = table.values()
+    rpy = np.radians(values[:, [table.labels.index(f"base_{a}") for a in ("roll", "pitch", "yaw")]])
+    up = np.mean([pin.rpy.rpyToMatrix(*r)[:, 2] for r in rpy], axis=0)
+    lean = np.degrees(np.arccos(up[2] / np.linalg.norm(up)))
+    assert lean > 60
+    assert f"the fitted pelvis leans {lean:.0f} deg from our z-up world's up" in err
+    assert "give --lab-axes" not in err  # the axes were given: no hint to give them

@@ -316,3 +316,6 @@ def test_markers_at_exactly_zero_are_read_as_missing_and_said(tmp_path):
     np.testing.assert_array_equal(data.xyz[:, 2], xyz[:, 2])
     with pytest.warns(MarkerZerosWarning), pytest.raises(MarkerError, match="B: missing in every"):
         read_markers(trc, used=("A", "B"))
+    with pytest.warns(MarkerZerosWarning) as said:  # a fit's reading names its markers only
+        read_markers(trc, used=("A", "C"))
+    assert [str(w.message).split(": ", 2)[-1] for w in said] == ["A in 2 of 20 frames"]

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -122,13 +122,15 @@ def read_markers(
         _check_frames(src, "POINT", xyz.shape[0], max_frames)
     else:
         raise InputFileError(src, f"marker file type {suffix or '(none)'!r}: expected .trc or .c3d")
-    _zeros_missing(src, names, xyz)
+    zeros = _zeros_missing(xyz)
     _check_coordinates(src, names, t, xyz)
     if used is None:
+        _say_zeros(src, names, zeros, len(t), range(len(names)))
         xyz, filled = _fill_gaps(src, names, t, xyz, rate, max_gap_s, allow_gaps)
         return MarkerData(tuple(names), t, xyz, rate, src, filled)
     names = _without_subject_prefix(src, names, used)
     judged = _used(src, names, used)
+    _say_zeros(src, names, zeros, len(t), judged)
     first, last, trimmed = _trim(src, names, t, xyz, judged)
     said = "; ".join(_describe(names, t, xyz, run, judged) for run in trimmed)
     kept = f"kept frames {first + 1}-{last + 1} (t = {t[first]:.6g}-{t[last]:.6g} s)"
@@ -259,17 +261,23 @@ def _describe(
     )
 
 
-def _zeros_missing(src: str, names: list[str], xyz: npt.NDArray[np.float64]) -> None:
-    """Samples at exactly (0, 0, 0) made missing (NaN), in place, and said in one line: a
-    tracker's blank (Hamner's running trial in opensim-models has L.Bicep at zero in all its
-    600 frames, which OpenSim's IK setup leaves out), never a measured position."""
+def _zeros_missing(xyz: npt.NDArray[np.float64]) -> npt.NDArray[np.intp]:
+    """Samples at exactly (0, 0, 0) made missing (NaN), in place; each marker's count of them.
+    That is a tracker's blank (Hamner's running trial in opensim-models has L.Bicep at zero in
+    all its 600 frames, which OpenSim's IK setup leaves out), never a measured position."""
     zero = (xyz == 0.0).all(axis=2)  # (N, M)
-    if not zero.any():
-        return
     xyz[zero] = np.nan
-    counts = zero.sum(axis=0)
-    hit = [m for m in np.argsort(-counts, kind="stable") if counts[m]]
-    listed = ", ".join(f"{names[m]} in {counts[m]} of {len(xyz)} frames" for m in hit[:5])
+    return zero.sum(axis=0)
+
+
+def _say_zeros(
+    src: str, names: list[str], counts: npt.NDArray[np.intp], frames: int, markers: Iterable[int]
+) -> None:
+    """One line naming ``markers`` (the fit's, or every one) with samples at (0, 0, 0)."""
+    hit = sorted((m for m in markers if counts[m]), key=lambda m: -int(counts[m]))
+    if not hit:
+        return
+    listed = ", ".join(f"{names[m]} in {counts[m]} of {frames} frames" for m in hit[:5])
     more = f" (and {len(hit) - 5} more markers)" if len(hit) > 5 else ""
     warnings.warn(
         f"{src}: read as missing, at exactly (0, 0, 0): {listed}{more}",

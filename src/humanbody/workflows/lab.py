@@ -478,8 +478,21 @@ def inverse_kinematics(
         raise InvalidOption(f"--max-gap {max_gap:g}: expected a number in [0, {limit:g}] s")
     robot = load_model(urdf)
     chosen, calibrated = ik_marker_set(urdf, robot, marker_set)
+    scales_axes = _calibrated_lab_axes(calibrated) if lab_axes is None else None
     if calibrated is not None and note is not None:
-        note(f"ik: marker set {calibrated} (calibrated by humanbody scale)")
+        axes_said = (
+            f"; the markers in its static trial's lab axes, {scales_axes} (--lab-axes sets others)"
+            if scales_axes
+            else ""
+        )
+        note(f"ik: marker set {calibrated} (calibrated by humanbody scale{axes_said})")
+    if scales_axes:
+        from humanbody.motion.lab_axes import parse_lab_axes
+
+        try:
+            lab_axes = parse_lab_axes(scales_axes)
+        except ValueError as e:
+            raise InvalidOption(f"{calibrated}: lab_axes {e}") from e
     gap = {} if max_gap is None else {"max_gap_s": max_gap}
     data = read_markers(markers, used=chosen.names, max_frames=MAX_IK_FRAMES, **gap)
     if lab_axes is not None:
@@ -509,7 +522,63 @@ def inverse_kinematics(
         source=str(markers),
         progress=progress,
     )
+    if result.base is not None:
+        _say_if_not_upright(result.base, str(markers), lab_axes is not None)
     return IkRun(result, calibrated)
+
+
+#: A fitted floating base whose up axis (its z at zero: our models stand z-up) leans more than
+#: this from our world's up on average is said [deg].
+UPRIGHT_DEG = 60.0
+
+
+def _calibrated_lab_axes(calibrated: Path | None) -> str | None:
+    """The lab axes ``humanbody scale`` read the static trial in (its calibrated set's
+    ``lab_axes``), when other than our world's; else None."""
+    if calibrated is None:
+        return None
+    import tomllib
+
+    try:
+        axes = tomllib.loads(calibrated.read_text(encoding="utf-8")).get("lab_axes")
+    except (OSError, ValueError):  # read and checked already by ik_marker_set
+        return None
+    return axes if isinstance(axes, str) and axes.replace(" ", "") != "x,y,z" else None
+
+
+def _say_if_not_upright(base: Array, source: str, stated: bool) -> None:
+    """One line when the fitted base leans more than ``UPRIGHT_DEG`` from our world's up on
+    average (the mean of its up axis over the frames): a subject lying down is possible, a y-up
+    lab read as z-up is likelier (base roll -89 deg on Rajagopal's walking trial)."""
+    roll, pitch, yaw = base[:, 3], base[:, 4], base[:, 5]
+    # R = Rz(yaw) Ry(pitch) Rx(roll): its third column, the base's up axis, in our world
+    x, y = np.cos(roll) * np.sin(pitch), -np.sin(roll)
+    up = np.column_stack(
+        [
+            np.cos(yaw) * x - np.sin(yaw) * y,
+            np.sin(yaw) * x + np.cos(yaw) * y,
+            np.cos(roll) * np.cos(pitch),
+        ]
+    )
+    ok = np.isfinite(up).all(axis=1)
+    if not ok.any():
+        return
+    mean = up[ok].mean(axis=0)
+    size = float(np.linalg.norm(mean))
+    if size == 0:
+        return
+    lean = float(np.degrees(np.arccos(np.clip(mean[2] / size, -1.0, 1.0))))
+    if lean <= UPRIGHT_DEG:
+        return
+    from humanbody.warnings import LabAxesWarning
+
+    hint = "" if stated else "; if the lab is y-up, give --lab-axes (opensim = x,-z,y)"
+    warnings.warn(
+        f"{source}: the fitted pelvis leans {lean:.0f} deg from our z-up world's up on average "
+        f"(its up axis ({mean[0] / size:.2f}, {mean[1] / size:.2f}, {mean[2] / size:.2f})){hint}",
+        LabAxesWarning,
+        stacklevel=3,
+    )
 
 
 # -- scale --------------------------------------------------------------------------------
