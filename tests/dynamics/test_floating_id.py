@@ -317,3 +317,23 @@ def test_opensim_freejoint_columns_give_the_same_moments_and_a_partial_base_is_r
     partial.write_text("\n".join(r.rsplit(",", 1)[0] for r in opensim.read_text().splitlines()))
     argv = ["id", trial["urdf"], "--angles", partial, "--skip-unknown-columns"]
     assert_bad_input(run_main(argv), "base_tz: missing: a floating base's pose needs all six")
+
+
+def test_residuals_of_a_model_lighter_than_its_subject_say_what_they_carry():
+    """A free leg of a 72.6 kg subject: the residual line says the model is the leg's mass
+    (Pinocchio's total) of the subject's, which the residuals carry the rest of; a model of
+    its own mass says nothing of it."""
+    from pathlib import Path
+
+    from humanbody.dynamics.inverse import residual_summary, rnea, with_free_root
+    from humanbody.model.pinocchio import load_model
+
+    models = Path(__file__).resolve().parents[2] / "models" / "urdf"
+    robot = with_free_root(load_model(models / "leg_default.urdf"))
+    q = np.tile(pin.neutral(robot.model), (3, 1))
+    zero = np.zeros((3, robot.model.nv))
+    tau = rnea(robot, q, zero, zero)
+    leg = pin.computeTotalMass(robot.model)
+    line = residual_summary(robot, q, tau, (0, 0, -9.81), mass=72.6)
+    assert f"the model is {leg:.3g} kg of the subject's 72.6 kg" in line
+    assert "the model is" not in residual_summary(robot, q, tau, (0, 0, -9.81))

@@ -628,3 +628,21 @@ def test_scale_writes_the_model_named_after_the_subject_and_its_set(tmp_path):
     text = written[1].read_text()
     assert 'lab_axes = "x,-z,y"' in text and 'chain = "leg"' in text
     assert result.urdf == written[0].read_text()
+
+
+def test_a_set_whose_landmark_markers_the_trial_lacks_says_which_first(tmp_path):
+    """A set of another lab's names (Rajagopal's R.Knee, R.MKnee, ... against subject01's
+    R.Knee.Lat, R.Knee.Med, ...): no length can be measured, and the refusal names the set's
+    landmark markers the static trial lacks (it had asked only for the height)."""
+    text = marker_set_path("opensim_gait_leg").read_text(encoding="utf-8")
+    renamed = (("R.Knee.Lat", "R.Knee"), ("R.Knee.Med", "R.MKnee"), ("R.Toe.Tip", "R.Toe"))
+    for theirs, ours in renamed:
+        text = text.replace(f'"{theirs}"', f'"{ours}"')
+    other = tmp_path / "other_lab.toml"
+    other.write_text(text, encoding="utf-8")
+    with pytest.raises(MarkerSetError) as e:
+        calibrate_static("leg", DATA / "subject01_static.trc", other, mass=72.6, lab_axes="opensim")
+    said = str(e.value)
+    assert "no length of the leg measured" in said
+    assert "the static trial lacks the set's landmark markers R.Knee, R.MKnee, R.Toe" in said
+    assert "give the height" in said

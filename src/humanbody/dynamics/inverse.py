@@ -379,6 +379,11 @@ def root_residuals(robot: RobotModel, q: Array, tau: Array) -> Array:
     return out
 
 
+#: A model lighter than this share of the subject's mass is part of the body (a leg): its
+#: root residuals carry the rest, and ``residual_summary`` says so.
+PART_OF_BODY = 0.8
+
+
 def residual_summary(
     robot: RobotModel,
     q: Array,
@@ -393,8 +398,9 @@ def residual_summary(
     res = root_residuals(robot, q, tau)
     force = np.linalg.norm(res[:, :3], axis=1)
     moment = np.linalg.norm(res[:, 3:], axis=1)
+    model_mass = float(pin.computeTotalMass(robot.model))
     if mass is None:
-        mass = float(pin.computeTotalMass(robot.model))
+        mass = model_mass
     weight = mass * float(np.linalg.norm(gravity))
     data = robot.model.createData()
     up = -np.asarray(gravity, dtype=float) / max(float(np.linalg.norm(gravity)), 1e-300)
@@ -410,7 +416,13 @@ def residual_summary(
             f" = {100 * moment[km] / (weight * height):.3g} % of body weight x centre-of-mass "
             f"height ({height:.3g} m)"
         )
-    return line + f" (frame {km + 1})"
+    line += f" (frame {km + 1})"
+    if model_mass < PART_OF_BODY * mass:  # a leg: the rest of the body is the root's to carry
+        line += (
+            f"; the model is {model_mass:.3g} kg of the subject's {mass:.4g} kg, so these carry "
+            "the weight and motion of the body it leaves out"
+        )
+    return line
 
 
 def generalized_force_columns(

@@ -475,11 +475,20 @@ def calibrate(
     plan = plan_chain(kind, side, lm, notes, humerus_hint=hint, sources=sources)
     lengths, how, left = _measured_lengths(kind, plan, guess, table)
     if height is None and not lengths:
+        absent = [m.name for m in marker_set.markers if m.anatomical and m.name not in names]
+        why = ""
+        if absent:  # the set names markers the trial lacks: say so first, it is the likely cause
+            more = f" (and {len(absent) - 4} more)" if len(absent) > 4 else ""
+            has = ", ".join(names[:12]) + (" ..." if len(names) > 12 else "")
+            why = (
+                f" (the static trial lacks the set's landmark markers {', '.join(absent[:4])}"
+                f"{more}; it has {has})"
+            )
         raise MarkerSetError(
             marker_set.source,
             "landmark",
-            f"no length of the {kind} measured: no landmarks for {left}; give the height to "
-            "build it from the table's lengths",
+            f"no length of the {kind} measured: no landmarks for {left}{why}; give the height "
+            "to build it from the table's lengths",
         )
     if left:
         say(notes, f"scale {kind}: no landmarks for {left}: the table's {table} lengths kept")
