@@ -90,8 +90,9 @@ def test_ik_and_id_write_their_figures_beside_the_data_unless_told_not_to(tmp_pa
     grf = np.loadtxt(DATA / "subject01_walk1_grf.mot", skiprows=7)
     right = grf[:, 1:4]  # ground_force_vx, vy, vz of the right foot's plate
     mean = right[np.linalg.norm(right, axis=1) > 50.0].mean(axis=0)
+    angle = np.degrees(np.arccos(mean[2] / np.linalg.norm(mean)))  # from our z, the lab's -y
     result = run_main([*id_[:-2], "--no-figures", "-o", str(tmp_path / "y.sto")])
-    assert_bad_input(result, "deg from up in our z-up world, mostly along +y")
+    assert_bad_input(result, f"points {angle:.0f} deg from up in our z-up world (expected within")
     said = re.search(r"\((-?\d+), (-?\d+), (-?\d+)\) N\)", result[2])
     assert said is not None and np.allclose([float(v) for v in said.groups()], mean, atol=0.5)
     assert "--lab-axes X,Y,Z (opensim" in result[2]
@@ -114,7 +115,8 @@ def test_ik_reads_the_markers_in_the_static_trials_lab_axes_and_says_a_lying_pel
     ik = ["ik", str(urdf), "--markers", str(WALK), "--floating-base", "--no-figures"]
     status, _, err = run_main([*ik, "-o", str(tmp_path / "a.mot")])
     assert status == 0, err
-    assert "its static trial's lab axes, x,-z,y" in err and "leans" not in err
+    assert "its static trial's lab axes, x,-z,y; --lab-axes sets others)" in err
+    assert "leans" not in err
     assert run_main([*ik, "--lab-axes", "opensim", "-o", str(tmp_path / "b.mot")])[0] == 0
     assert (tmp_path / "a.mot").read_bytes() == (tmp_path / "b.mot").read_bytes()
     status, _, err = run_main([*ik, "--lab-axes", "x,y,z", "-o", str(tmp_path / "c.mot")])
@@ -125,5 +127,10 @@ def test_ik_reads_the_markers_in_the_static_trials_lab_axes_and_says_a_lying_pel
     up = np.mean([pin.rpy.rpyToMatrix(*r)[:, 2] for r in rpy], axis=0)
     lean = np.degrees(np.arccos(up[2] / np.linalg.norm(up)))
     assert lean > 60
-    assert f"the fitted pelvis leans {lean:.0f} deg from our z-up world's up" in err
+    assert f"the fitted base leans {lean:.0f} deg from our z-up world's up" in err
     assert "give --lab-axes" not in err  # the axes were given: no hint to give them
+    # The same set given by name: not scale's default, so no lab axes; the hint then.
+    mine = ["--marker-set", str(tmp_path / "s.markers.toml")]
+    status, _, err = run_main([*ik, *mine, "-o", str(tmp_path / "d.mot")])
+    assert status == 0, err
+    assert "leans" in err and "if the lab is y-up, give --lab-axes (opensim = x,-z,y)" in err

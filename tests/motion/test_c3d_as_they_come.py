@@ -162,3 +162,38 @@ def test_vicon_subject_prefixes_are_taken_off_to_find_the_used_markers(tmp_path)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert read_markers(path, used=["Daphnee:ASISr"]).names == tuple(labels)
+
+
+def test_a_y_up_plate_is_refused_without_lab_axes_and_said_with_ours_given(tmp_path):
+    """The y-up plate above (its reaction along the lab's +y): read for id on a z-up model
+    without --lab-axes it is refused, naming the plate, its 90 deg from up and the option;
+    with the lab's axes (opensim: our z is the lab's y) it points up, nothing said; with our
+    own axes stated (x,y,z) it is said in one line and read."""
+    from pathlib import Path
+
+    from humanbody.exceptions import LoadError
+    from humanbody.model.pinocchio import load_model
+    from humanbody.workflows.lab import read_id_loads
+
+    n = 100
+    force = np.zeros((3, n))
+    force[2] = np.linspace(100.0, 800.0, n)
+    corners = [[860, 50, 55], [860, 50, 555], [260, 50, 555], [260, 50, 55]]
+    path = _plate_c3d(tmp_path / "plates.c3d", corners, force)
+    urdf = Path(__file__).resolve().parents[2] / "models" / "urdf" / "leg_default.urdf"
+    robot = load_model(urdf)
+    plate = [(1, "foot")]
+
+    def said(**kwargs):  # the ground-reaction lines read_id_loads says
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            loads = read_id_loads(robot, path, platform_bodies=plate, **kwargs)
+        return loads, [str(w.message) for w in caught if "ground reaction" in str(w.message)]
+
+    with pytest.raises(LoadError, match=r"platform1: the ground reaction points 90 deg from up"):
+        said()
+    loads, lines = said(lab_axes="opensim")
+    assert lines == [] and loads.loads[0].force[:, 2].min() > 0  # the lab's +y is our +z
+    _, lines = said(lab_axes="x,y,z")
+    assert len(lines) == 1 and lines[0].endswith("N), with the lab axes given")
+    assert "90 deg from up" in lines[0] and "mostly along +y" in lines[0]

@@ -198,7 +198,8 @@ def test_a_trc_header_with_two_tabs_between_values_is_read_as_opensim_reads_it(t
 
 def _rows_trc(path, times, names=("A",), rate=100.0, frames=None):
     """A TRC of ``names`` at ``times`` (printed as given), DataRate ``rate`` and NumFrames
-    ``frames`` (the rows, unless given); every marker at (i, 2i, 3i) mm in row i."""
+    ``frames`` (the rows, unless given); every marker at (i + 1, 2i + 1, 3i + 1) mm in row i
+    (never at (0, 0, 0), which reads as missing)."""
     n = len(times)
     head = [
         "PathFileType\t4\t(X/Y/Z)\tx.trc",
@@ -208,7 +209,7 @@ def _rows_trc(path, times, names=("A",), rate=100.0, frames=None):
         "\t\t" + "\t".join(f"X{k + 1}\tY{k + 1}\tZ{k + 1}" for k in range(len(names))),
     ]
     rows = [
-        f"{i + 1}\t{t}\t" + "\t".join(f"{i}\t{2 * i}\t{3 * i}" for _ in names)
+        f"{i + 1}\t{t}\t" + "\t".join(f"{i + 1}\t{2 * i + 1}\t{3 * i + 1}" for _ in names)
         for i, t in enumerate(times)
     ]
     path.write_text("\n".join(head + rows) + "\n")

@@ -266,9 +266,10 @@ def test_many_gait_cycles_give_each_thin_their_mean_bold_and_one_legend_entry_a_
     np.testing.assert_allclose(mean.get_ydata(), curves.mean(axis=0), atol=3e-3)
     bands = [c for c in hip.collections if isinstance(c, PolyCollection)]
     if cycles >= 3:
-        lo = curves.mean(axis=0) - curves.std(axis=0, ddof=1)
+        sd = curves.std(axis=0, ddof=1)
         band = bands[0].get_paths()[0].vertices[:, 1]
-        np.testing.assert_allclose(band.min(), lo.min(), atol=3e-3)
+        np.testing.assert_allclose(band.min(), (curves.mean(axis=0) - sd).min(), atol=3e-3)
+        np.testing.assert_allclose(band.max(), (curves.mean(axis=0) + sd).max(), atol=3e-3)
     else:
         assert not bands  # two cycles: no standard deviation drawn
     toe = 100 * share[:cycles]

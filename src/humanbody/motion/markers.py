@@ -131,7 +131,7 @@ def read_markers(
     names = _without_subject_prefix(src, names, used)
     judged = _used(src, names, used)
     _say_zeros(src, names, zeros, len(t), judged)
-    first, last, trimmed = _trim(src, names, t, xyz, judged)
+    first, last, trimmed = _trim(src, names, t, xyz, judged, zeros)
     said = "; ".join(_describe(names, t, xyz, run, judged) for run in trimmed)
     kept = f"kept frames {first + 1}-{last + 1} (t = {t[first]:.6g}-{t[last]:.6g} s)"
     t, xyz = t[first : last + 1], xyz[first : last + 1]
@@ -205,6 +205,7 @@ def _trim(
     t: npt.NDArray[np.float64],
     xyz: npt.NDArray[np.float64],
     judged: list[int],
+    zeros: npt.NDArray[np.intp] | None = None,
 ) -> tuple[int, int, list[tuple[int, int, int]]]:
     """The first and last frame in which every used marker is present, and the runs of frames
     before and after them, (first, last, the column of a used marker missing there).
@@ -214,14 +215,17 @@ def _trim(
     """
     n = len(t)
     present = np.isfinite(xyz[:, judged, :]).all(axis=2)  # (N, used)
-    never = [names[m] for c, m in enumerate(judged) if not present[:, c].any()]
+    never = [m for c, m in enumerate(judged) if not present[:, c].any()]
     if never:
-        more = f" (and {len(never) - 1} more: {', '.join(never[1:6])})" if len(never) > 1 else ""
+        rest = [names[m] for m in never[1:6]]
+        more = f" (and {len(never) - 1} more: {', '.join(rest)})" if len(never) > 1 else ""
+        zero = zeros is not None and zeros[never[0]] == n
+        how = " at exactly (0, 0, 0), which reads as missing" if zero else ""
         raise MarkerError(
             src,
-            never[0],
-            f"missing in every frame (all {n}){more}, and the fit uses it: expected a marker "
-            "recorded in at least one frame (or a marker set without it)",
+            names[never[0]],
+            f"missing in every frame (all {n}{how}){more}, and the fit uses it: expected a "
+            "marker recorded in at least one frame (or a marker set without it)",
         )
     starts = present.argmax(axis=0)
     ends = n - 1 - present[::-1].argmax(axis=0)

@@ -521,7 +521,10 @@ def _cycle_caption(
         if not found:
             offs_text = "toe-off (not in the cycles)"
         else:
-            offs_text = f"the mean toe-off ({np.mean(found):.0f} %, of {len(found)} cycles)"
+            offs_text = (
+                f"the mean toe-off ({np.mean(found):.0f} %, of {len(found)} "
+                f"cycle{'s' * (len(found) != 1)})"
+            )
             if len(found) > 1:
                 offs_text += f", shaded: their range ({min(found):.0f}-{max(found):.0f} %)"
         band = ", the band one standard deviation" if len(cycles) >= 3 else ""

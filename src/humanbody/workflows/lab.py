@@ -190,6 +190,22 @@ def normalising_mass(
     return total
 
 
+def _axes(lab_axes: str | LabAxes) -> LabAxes:
+    """``lab_axes`` as ``LabAxes`` (the command line parses them; a caller may give text).
+
+    Raises:
+        InvalidOption: Text that is not a proper rotation's ``X,Y,Z`` or a preset.
+    """
+    if isinstance(lab_axes, LabAxes):
+        return lab_axes
+    from humanbody.motion.lab_axes import parse_lab_axes
+
+    try:
+        return parse_lab_axes(lab_axes)
+    except ValueError as e:
+        raise InvalidOption(f"--lab-axes {e}") from e
+
+
 def _loads_in_world(
     robot: RobotModel,
     loads: ExternalLoads,
@@ -209,7 +225,7 @@ def _loads_in_world(
         bodies, map_name = cmap.bodies, cmap.name
     loads = map_load_bodies(loads, body_names(robot), robot.joint_names, bodies, map_name)
     if lab_axes is not None:
-        loads = loads_to_world(loads, lab_axes)  # type: ignore[arg-type]
+        loads = loads_to_world(loads, _axes(lab_axes))
     return loads
 
 
@@ -245,8 +261,9 @@ def read_id_loads(
     read = read_loads(loads, platform_bodies=platforms or None)
     read = _loads_in_world(robot, read, coordinate_map, lab_axes)
     read.check_bodies(body_names(robot))
-    if Path(loads).suffix.lower() in (".c3d", ".xml"):  # force plates: ground reactions
-        _check_reactions_up(read, loads, stated=lab_axes is not None)
+    suffix = Path(loads).suffix.lower()
+    if suffix in (".c3d", ".xml"):  # force plates: ground reactions
+        _check_reactions_up(read, loads, stated=lab_axes is not None, plates=suffix == ".c3d")
     return read
 
 
@@ -258,20 +275,26 @@ LOADED_N = 50.0
 REACTION_FROM_UP_DEG = 45.0
 
 
-def _check_reactions_up(loads: ExternalLoads, path: str | Path, *, stated: bool) -> None:
-    """Each force plate's reaction (a C3D's plates, an OpenSim ExternalLoads file's forces in
-    ground), averaged over its loaded samples, points up in our z-up world; otherwise the lab's
-    axes are not ours: refused when ``--lab-axes`` was not given (a y-up lab read as z-up gave
-    moments a hundred times off, exit 0), said in one line when it was. Only a reaction of a
-    steady direction is judged (its mean at least half its mean size: a foot's is about 0.95).
+def _check_reactions_up(
+    loads: ExternalLoads, path: str | Path, *, stated: bool, plates: bool
+) -> None:
+    """Each ground reaction, averaged over its loaded samples, points up in our z-up world:
+    a C3D's force plates, and an OpenSim ExternalLoads file's forces in ground on a foot (a
+    body of the model named foot, toe or calcn; other forces in ground, a hand's or an
+    exoskeleton's, are not judged). Otherwise the lab's axes are not ours: refused when
+    ``--lab-axes`` was not given (a y-up lab read as z-up gave moments a hundred times off,
+    exit 0), said in one line when it was. Only a reaction of a steady direction is judged
+    (its mean at least half its mean size: a foot's is about 0.95).
 
     Raises:
-        InvalidOption: A reaction more than ``REACTION_FROM_UP_DEG`` from up, lab axes not
-            given.
+        LoadError: A reaction more than ``REACTION_FROM_UP_DEG`` from up, lab axes not given.
     """
+    from humanbody.exceptions import LoadError
+
     axes = ("+x", "-x", "+y", "-y", "+z", "-z")
     for load in loads.loads:
-        if load.force_frame not in GROUND_NAMES:
+        foot = any(word in load.body.lower() for word in ("foot", "toe", "calcn"))
+        if load.force_frame not in GROUND_NAMES or not (plates or foot):
             continue
         force = np.asarray(load.force, dtype=float)
         size = np.linalg.norm(force, axis=1)
@@ -280,26 +303,32 @@ def _check_reactions_up(loads: ExternalLoads, path: str | Path, *, stated: bool)
             continue
         mean = force[loaded].mean(axis=0)
         steady = float(np.linalg.norm(mean))
-        if steady < 0.5 * float(size[loaded].mean()):
+        if not steady >= 0.5 * float(size[loaded].mean()):
             continue
         angle = float(np.degrees(np.arccos(np.clip(mean[2] / steady, -1.0, 1.0))))
         if angle <= REACTION_FROM_UP_DEG:
             continue
         k = int(np.argmax(np.abs(mean)))
         told = (
-            f"--loads {path}: {load.name}'s ground reaction points {angle:.0f} deg from up in "
-            f"our z-up world, mostly along {axes[2 * k + int(mean[k] < 0)]} (its mean over "
-            f"{int(loaded.sum())} loaded samples: ({mean[0]:.0f}, {mean[1]:.0f}, "
-            f"{mean[2]:.0f}) N)"
+            f"the ground reaction points {angle:.0f} deg from up in our z-up world (expected "
+            f"within {REACTION_FROM_UP_DEG:g} deg), mostly along "
+            f"{axes[2 * k + int(mean[k] < 0)]} (its mean over {int(loaded.sum())} loaded "
+            f"samples: ({mean[0]:.0f}, {mean[1]:.0f}, {mean[2]:.0f}) N)"
         )
         if not stated:
-            raise InvalidOption(
-                f"{told}: give the lab's axes, --lab-axes X,Y,Z (opensim = x,-z,y: a y-up "
-                "lab with x forward)"
+            raise LoadError(
+                str(path),
+                load.name,
+                f"{told}: give the lab's axes, --lab-axes X,Y,Z (opensim = x,-z,y: a y-up lab "
+                "with x forward; x,y,z: the lab is ours, for a plate that is not under a foot)",
             )
         from humanbody.warnings import ExternalLoadsWarning
 
-        warnings.warn(f"{told}, with the lab axes given", ExternalLoadsWarning, stacklevel=3)
+        warnings.warn(
+            f"{path}: {load.name}: {told}, with the lab axes given",
+            ExternalLoadsWarning,
+            stacklevel=3,
+        )
 
 
 def _loads_cutoff(
@@ -481,24 +510,20 @@ def inverse_kinematics(
     scales_axes = _calibrated_lab_axes(calibrated) if lab_axes is None else None
     if calibrated is not None and note is not None:
         axes_said = (
-            f"; the markers in its static trial's lab axes, {scales_axes} (--lab-axes sets others)"
+            f"; the markers in its static trial's lab axes, {scales_axes[0]}; --lab-axes "
+            "sets others"
             if scales_axes
             else ""
         )
         note(f"ik: marker set {calibrated} (calibrated by humanbody scale{axes_said})")
     if scales_axes:
-        from humanbody.motion.lab_axes import parse_lab_axes
-
-        try:
-            lab_axes = parse_lab_axes(scales_axes)
-        except ValueError as e:
-            raise InvalidOption(f"{calibrated}: lab_axes {e}") from e
+        lab_axes = scales_axes[1]
     gap = {} if max_gap is None else {"max_gap_s": max_gap}
     data = read_markers(markers, used=chosen.names, max_frames=MAX_IK_FRAMES, **gap)
     if lab_axes is not None:
         from humanbody.motion.lab_axes import markers_to_world
 
-        data = markers_to_world(data, lab_axes)  # type: ignore[arg-type]
+        data = markers_to_world(data, _axes(lab_axes))
     # A frame without any marker of the set would be a row of NaN angles, which fk, id and
     # OpenSim refuse: refused here, naming the frames. After the trimming, such frames can only
     # lie inside the recording (a gap that read_markers did not fill).
@@ -532,18 +557,32 @@ def inverse_kinematics(
 UPRIGHT_DEG = 60.0
 
 
-def _calibrated_lab_axes(calibrated: Path | None) -> str | None:
+def _calibrated_lab_axes(calibrated: Path | None) -> tuple[str, LabAxes] | None:
     """The lab axes ``humanbody scale`` read the static trial in (its calibrated set's
-    ``lab_axes``), when other than our world's; else None."""
+    ``lab_axes``: the text and the axes), when other than our world's; else None.
+
+    Raises:
+        InvalidOption: ``lab_axes`` is not a proper rotation's ``X,Y,Z``.
+    """
     if calibrated is None:
         return None
     import tomllib
 
+    from humanbody.motion.lab_axes import parse_lab_axes
+
     try:
-        axes = tomllib.loads(calibrated.read_text(encoding="utf-8")).get("lab_axes")
+        text = tomllib.loads(calibrated.read_text(encoding="utf-8")).get("lab_axes")
     except (OSError, ValueError):  # read and checked already by ik_marker_set
         return None
-    return axes if isinstance(axes, str) and axes.replace(" ", "") != "x,y,z" else None
+    if text is None:
+        return None
+    try:
+        axes = parse_lab_axes(text) if isinstance(text, str) else None
+    except ValueError as e:
+        raise InvalidOption(f"{calibrated}: lab_axes {e}") from e
+    if axes is None:
+        raise InvalidOption(f"{calibrated}: lab_axes {text!r}: expected a text X,Y,Z")
+    return None if axes.is_identity else (text, axes)
 
 
 def _say_if_not_upright(base: Array, source: str, stated: bool) -> None:
@@ -574,7 +613,7 @@ def _say_if_not_upright(base: Array, source: str, stated: bool) -> None:
 
     hint = "" if stated else "; if the lab is y-up, give --lab-axes (opensim = x,-z,y)"
     warnings.warn(
-        f"{source}: the fitted pelvis leans {lean:.0f} deg from our z-up world's up on average "
+        f"{source}: the fitted base leans {lean:.0f} deg from our z-up world's up on average "
         f"(its up axis ({mean[0] / size:.2f}, {mean[1] / size:.2f}, {mean[2] / size:.2f})){hint}",
         LabAxesWarning,
         stacklevel=3,
