@@ -424,6 +424,15 @@ def test_opensim_subject01_static_gives_plausible_lengths_and_a_knee_inside_its_
     assert lo + 0.01 < r.static_angles["knee_flexion_r"] < hi
     assert [m.name for m in r.marker_set.markers if "Knee" in m.name or "Ankle" in m.name] == []
     assert r.frames == 61
+    # The report ends with the static pose, each angle beside the model's limits (read here
+    # from the URDF): the standing knee's hyperextension is there to read.
+    lines = r.report_lines()
+    start = lines.index(next(x for x in lines if x.startswith("static pose [deg]")))
+    pose = {row.split()[0]: row.split()[1:] for row in lines[start + 1 :]}
+    robot = load_model(r.urdf)
+    for name, q in r.static_angles.items():
+        low, high = np.degrees(robot.limits(name))
+        assert pose[name][:4] == [f"{np.degrees(q):.1f}", f"{low:.0f}", "..", f"{high:.0f}"]
 
 
 # -- files ---------------------------------------------------------------------------------

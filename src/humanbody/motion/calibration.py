@@ -161,7 +161,9 @@ class CalibrationResult:
     lab_axes: str = "x,y,z"
 
     def report_lines(self) -> list[str]:
-        """The static report: lengths beside the tables, then markers and targets."""
+        """The static report: lengths beside the tables, markers, targets, then the static
+        pose's joint angles beside their limits (a standing knee's hyperextension, a joint at
+        its stop)."""
         s = self.subject
         out = [
             f"scale {self.kind}: {self.frames} static frames of {self.source} "
@@ -182,6 +184,19 @@ class CalibrationResult:
             )
         out.append(f"{'fitted':<32}{'frame':<14}{'residual':>10}")
         out += [f"{t.name:<32}{t.frame:<14}{1e3 * t.residual_m:>8.2f}mm" for t in self.targets]
+        out.append(f"{'static pose [deg]':<24}{'angle':>8}  limits")
+        limits = {j.name: (j.lower, j.upper) for j in self.chain.joints}
+        for name, q in self.static_angles.items():
+            lo, hi = limits.get(name, (None, None))
+            span = (
+                ""
+                if lo is None or hi is None
+                else f"{math.degrees(lo):.0f} .. {math.degrees(hi):.0f}"
+            )
+            edge = lo is not None and hi is not None and min(q - lo, hi - q) < math.radians(1)
+            out.append(
+                f"{name:<24}{math.degrees(q):>8.1f}  {span}{' (at a limit)' if edge else ''}"
+            )
         return out
 
 
