@@ -125,3 +125,9 @@ def test_the_lab_workflow_runs_as_written_on_the_shipped_trial(tmp_path, monkeyp
     # Walking's push-off: a plantarflexor moment of 1-2 N m/kg (Winter 2009, Biomechanics and
     # Motor Control of Human Movement, 4th ed., ch. 5: about 1.5 N m/kg in normal gait).
     assert 1.0 < -moments["ankle_dorsiflexion_r_moment"].min() < 2.0
+    # --per-kg says so in the header, read back by OpenSim as the table's metadata
+    import opensim
+
+    meta = opensim.TimeSeriesTable(str(tmp_path / "id.sto"))
+    assert meta.getTableMetaDataAsString("body_mass_kg") == "72.6"  # scale --mass 72.6
+    assert meta.getTableMetaDataAsString("units") == "N m/kg, N/kg"

@@ -73,8 +73,13 @@ def _sto_name(run: IdRun, name: str) -> str:
 
 
 def write_id_sto(run: IdRun, path: str | Path) -> Path:
-    """The generalised forces as OpenSim's inverse-dynamics ``.sto`` (``time`` first)."""
+    """The generalised forces as OpenSim's inverse-dynamics ``.sto`` (``time`` first); divided
+    by a body mass (``id --per-kg``), the header says so: ``units=N m/kg, N/kg`` and
+    ``body_mass_kg``."""
     table = {"time": run.t} | {
         _sto_name(run, n): c for n, c in zip(run.names, run.columns, strict=True)
     }
-    return write_sto(path, table, in_degrees=False)
+    meta = None
+    if run.mass is not None:
+        meta = {"units": "N m/kg, N/kg", "body_mass_kg": f"{run.mass:g}"}
+    return write_sto(path, table, in_degrees=False, metadata=meta)

@@ -29,9 +29,12 @@ def sto_text(
     in_degrees: bool,
     name: str = INVERSE_DYNAMICS_NAME,
     finite: bool = True,
+    metadata: Mapping[str, str] | None = None,
 ) -> str:
     """The text of a storage file: ``table`` maps ``"time"`` (first) and each column label
     to (N,) values. ``finite=False`` lets NaN through (a frame with nothing to report).
+    ``metadata``: more ``key=value`` header lines, after ``inDegrees`` (OpenSim's
+    ``TimeSeriesTable`` reads them as the table's metadata).
 
     Raises:
         ValueError: ``time`` is not the first column, columns differ in length, a label is
@@ -56,6 +59,7 @@ def sto_text(
         f"nRows={n}",
         f"nColumns={len(labels)}",
         f"inDegrees={'yes' if in_degrees else 'no'}",
+        *(f"{k}={v}" for k, v in (metadata or {}).items()),
         "endheader",
         "\t".join(labels),
     ]
@@ -69,6 +73,7 @@ def write_sto(
     *,
     in_degrees: bool,
     name: str = INVERSE_DYNAMICS_NAME,
+    metadata: Mapping[str, str] | None = None,
 ) -> Path:
     """Write ``table`` (see :func:`sto_text`) to ``path`` atomically; return the path."""
-    return write_text(path, sto_text(table, in_degrees=in_degrees, name=name))
+    return write_text(path, sto_text(table, in_degrees=in_degrees, name=name, metadata=metadata))
