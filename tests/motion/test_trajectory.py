@@ -89,3 +89,25 @@ def test_missing_example_robot_data(monkeypatch):
     with pytest.raises(InputFileError, match="pip install example-robot-data"):
         robot_data.robots_dir()
     robot_data.robots_dir.cache_clear()
+
+
+def test_angles_within_a_degree_of_the_limits_are_read_and_said(robot, tmp_path):
+    """Another model's IK clamps at its own limits (OpenSim's IK of Hamner's run reaches
+    30.17 deg of hip extension against our 30): up to 1 deg beyond a limit is read as given,
+    said in one line with the rows and the largest excursion; beyond that, refused."""
+    import warnings as w
+
+    from humanbody.warnings import InputColumnsWarning
+
+    lo, hi = np.degrees(robot.limits("elbow_flexion_r"))
+    rows = [float(hi + 0.4), float(hi - 1), float(lo - 0.9)]
+    text = "t,elbow_flexion_r\n" + "".join(f"{k / 100},{v!r}\n" for k, v in enumerate(rows))
+    with w.catch_warnings(record=True) as said:
+        w.simplefilter("always")
+        traj = read_angles(_csv(tmp_path, text), robot, degrees=True)
+    np.testing.assert_allclose(np.degrees(traj.angles[:, 0]), [hi + 0.4, hi - 1, lo - 0.9])
+    (line,) = [str(x.message) for x in said if x.category is InputColumnsWarning]
+    assert "elbow_flexion_r in 2 rows, up to 0.9 deg beyond" in line
+    too_far = f"t,elbow_flexion_r\n0,{float(hi + 1.1)!r}\n"
+    with pytest.raises(TrajectoryError, match=r"outside the joint limits .* by more than 1 deg"):
+        read_angles(_csv(tmp_path, too_far), robot, degrees=True)

@@ -34,6 +34,7 @@ import numpy.typing as npt
 from humanbody.exceptions import InputFileError, TrajectoryError
 from humanbody.model.pinocchio import RobotModel
 from humanbody.motion.columnar import csv_values, read_parquet
+from humanbody.motion.joint_limits import check_limits
 from humanbody.motion.opensim_table import MissingEndHeader, read_table
 from humanbody.motion.timebase import uniform_grid
 from humanbody.warnings import InputColumnsWarning
@@ -516,20 +517,7 @@ def _assemble(
                 d[:, joints.index(joint)] = sign * (values[:, i] * to_rad)
             derivatives[kind] = d
     if not allow_out_of_range:
-        for c, (_, name, _, _, _, column) in enumerate(angle_cols):
-            lo, hi = robot.limits(name)
-            bad = (angles[:, c] < lo - 1e-12) | (angles[:, c] > hi + 1e-12)
-            if bad.any():
-                k = int(np.argmax(bad))
-                unit, f = ("deg", math.degrees) if in_degrees else ("rad", float)
-                via = "" if column == name else f"column {column}, "
-                raise TrajectoryError(
-                    src,
-                    f"{name} ({via}row {line(k)})",
-                    f"{f(angles[k, c]):.6g} {unit} outside the joint limits "
-                    f"[{f(lo):.6g}, {f(hi):.6g}] {unit}{assumed}; use --allow-out-of-range "
-                    "to accept",
-                )
+        check_limits(src, robot, angles, angle_cols, line, in_degrees, assumed)
     base = _base_pose(src, values, plan, to_rad)
     # t and angles are new arrays (arithmetic), not views of values.
     return Trajectory(t, joints, angles, derivatives.get("v"), derivatives.get("a"), base)
