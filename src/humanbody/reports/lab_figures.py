@@ -472,16 +472,17 @@ def cycle_figure(
             drawn, note = _drawn(y)
             curves = np.array([np.interp(a + percent / 100 * (b - a), t, drawn) for a, b in cycles])
             look = style.series(i, CYCLE_POINTS)
+            mean = curves.mean(axis=0)
             if many:
                 for curve in curves:
                     ax.plot(percent, curve, color=look["color"], lw=0.7, alpha=0.35)
                 if len(cycles) >= 3:
-                    mean, sd = curves.mean(axis=0), curves.std(axis=0, ddof=1)
+                    sd = curves.std(axis=0, ddof=1)
                     ax.fill_between(
                         percent, mean - sd, mean + sd, color=look["color"], alpha=0.15, lw=0
                     )
                 look |= {"lw": 2.0}
-            ax.plot(percent, curves.mean(axis=0), label=_series_label(name) + note, **look)
+            ax.plot(percent, mean, label=_series_label(name) + note, **look)
         if many and len(found) > 1:
             ax.axvspan(min(found), max(found), color="k", alpha=0.08, lw=0)
         for off in [float(np.mean(found))] if many and found else found:

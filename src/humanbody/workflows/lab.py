@@ -589,20 +589,13 @@ def _say_if_not_upright(base: Array, source: str, stated: bool) -> None:
     """One line when the fitted base leans more than ``UPRIGHT_DEG`` from our world's up on
     average (the mean of its up axis over the frames): a subject lying down is possible, a y-up
     lab read as z-up is likelier (base roll -89 deg on Rajagopal's walking trial)."""
-    roll, pitch, yaw = base[:, 3], base[:, 4], base[:, 5]
-    # R = Rz(yaw) Ry(pitch) Rx(roll): its third column, the base's up axis, in our world
-    x, y = np.cos(roll) * np.sin(pitch), -np.sin(roll)
-    up = np.column_stack(
-        [
-            np.cos(yaw) * x - np.sin(yaw) * y,
-            np.sin(yaw) * x + np.cos(yaw) * y,
-            np.cos(roll) * np.cos(pitch),
-        ]
-    )
-    ok = np.isfinite(up).all(axis=1)
-    if not ok.any():
+    import pinocchio as pin
+
+    rpy = base[np.isfinite(base[:, 3:]).all(axis=1), 3:]
+    if not len(rpy):
         return
-    mean = up[ok].mean(axis=0)
+    # the third column of R = Rz(yaw) Ry(pitch) Rx(roll): the base's up axis in our world
+    mean = np.mean([pin.rpy.rpyToMatrix(*r)[:, 2] for r in rpy], axis=0)
     size = float(np.linalg.norm(mean))
     if size == 0:
         return
